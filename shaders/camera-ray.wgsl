@@ -1,0 +1,32 @@
+// Primary rays of the pinhole camera, built in the torus frame (R = 1 units).
+// The ray starts at its closest approach to the torus centre rather than at the eye, so the
+// quartic's coefficients stay O(1) however far away the camera is.
+
+struct TraceRay {
+  origin: vec3f,  // closest approach to the centre: dot(origin, dir) == 0 up to rounding
+  dir: vec3f,     // unit length
+  tMin: f32,      // hits need t > tMin (the eye, or the start of a secondary ray)
+}
+
+// Ray through the pixel centre `pixel` (framebuffer coordinates, y down), contract formula
+//   dir = normalize(forward + sx·right + sy·up).
+// `centre` is the torus centre minus the eye along (forward, right, up): the point where the ray
+// crosses the plane through the centre facing the camera is then formed without cancellation.
+fn primaryRay(pixel: vec2f, viewport: vec2f, tanHalfFov: vec2f,
+              right: vec3f, up: vec3f, forward: vec3f, centre: vec3f) -> TraceRay {
+  let sx = (2.0 * pixel.x / viewport.x - 1.0) * tanHalfFov.x;
+  let sy = (1.0 - 2.0 * pixel.y / viewport.y) * tanHalfFov.y;
+  let unnormalised = forward + sx * right + sy * up;
+  let stretch = length(unnormalised);
+  let dir = unnormalised / stretch;
+  let planePoint = (centre.x * sx - centre.y) * right + (centre.x * sy - centre.z) * up;
+  let along = dot(planePoint, dir);
+  // eye = planePoint - centre.x·stretch·dir
+  return TraceRay(planePoint - along * dir, dir, along - centre.x * stretch);
+}
+
+// Ray from `start` along unit `dir`, re-origined at its closest approach to the centre.
+fn rayFromPoint(start: vec3f, dir: vec3f) -> TraceRay {
+  let along = dot(start, dir);
+  return TraceRay(start - along * dir, dir, along);
+}

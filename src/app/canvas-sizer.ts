@@ -1,0 +1,72 @@
+// Drawing-buffer size of the canvas: exactly `size=WxH` when given (CSS size W/dpr × H/dpr),
+// otherwise the canvas's box in device pixels, followed through a ResizeObserver and capped so
+// that very large or high-DPR screens stay real-time.
+
+import type { CanvasSize } from '../scene/state';
+
+/** Pixel budget of a filled canvas: about 2560×1440. */
+export const MAX_FILL_PIXELS = 2560 * 1440;
+
+/** Scales `size` down uniformly to fit the budget and the per-side limit. */
+export function capSize(size: CanvasSize, maxSide: number, maxPixels = MAX_FILL_PIXELS): CanvasSize {
+  const byPixels = Math.sqrt(maxPixels / (size.width * size.height));
+  const bySide = maxSide / Math.max(size.width, size.height);
+  const factor = Math.min(1, byPixels, bySide);
+  return {
+    width: Math.max(1, Math.floor(size.width * factor)),
+    height: Math.max(1, Math.floor(size.height * factor)),
+  };
+}
+
+export class CanvasSizer {
+  private observer: ResizeObserver | null = null;
+
+  constructor(
+    private readonly canvas: HTMLCanvasElement,
+    private readonly maxSide: number,
+    private readonly onResize: () => void,
+  ) {}
+
+  /** Fixes the drawing buffer to `size`, or (null) fills the canvas's area. */
+  apply(size: CanvasSize | null): void {
+    this.observer?.disconnect();
+    this.observer = null;
+    if (size) {
+      const dpr = window.devicePixelRatio || 1;
+      this.canvas.classList.add('fixed-size');
+      this.canvas.style.width = `${size.width / dpr}px`;
+      this.canvas.style.height = `${size.height / dpr}px`;
+      this.resize(size);
+      return;
+    }
+    this.canvas.classList.remove('fixed-size');
+    this.canvas.style.width = '';
+    this.canvas.style.height = '';
+    this.observer = new ResizeObserver((entries) => {
+      const entry = entries[entries.length - 1];
+      if (entry) this.resize(capSize(devicePixels(entry), this.maxSide));
+    });
+    try {
+      this.observer.observe(this.canvas, { box: 'device-pixel-content-box' });
+    } catch {
+      this.observer.observe(this.canvas);
+    }
+  }
+
+  private resize(size: CanvasSize): void {
+    if (this.canvas.width === size.width && this.canvas.height === size.height) return;
+    this.canvas.width = size.width;
+    this.canvas.height = size.height;
+    this.onResize();
+  }
+}
+
+function devicePixels(entry: ResizeObserverEntry): CanvasSize {
+  const box = entry.devicePixelContentBoxSize?.[0];
+  if (box) return { width: Math.max(1, box.inlineSize), height: Math.max(1, box.blockSize) };
+  const dpr = window.devicePixelRatio || 1;
+  return {
+    width: Math.max(1, Math.round(entry.contentRect.width * dpr)),
+    height: Math.max(1, Math.round(entry.contentRect.height * dpr)),
+  };
+}

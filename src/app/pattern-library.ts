@@ -1,0 +1,66 @@
+// The patterns of the menu: the built-in images in textures/ (fetched at run time, relative to the
+// page, like any user image) and images the user adds. Textures are made on first use and kept.
+
+import { BUILT_IN_PATTERNS } from '../scene/state';
+import { TextureLoadError, loadTexture, textureFromBlob, type LoadedImage } from '../gpu/textures';
+
+export interface Pattern {
+  readonly name: string;
+  readonly label: string;
+  readonly load: (device: GPUDevice) => Promise<LoadedImage>;
+}
+
+const BUILT_IN_URLS: Record<(typeof BUILT_IN_PATTERNS)[number], string> = {
+  checkered: new URL('../../textures/checkered.png', import.meta.url).href,
+  geometric: new URL('../../textures/geometric.png', import.meta.url).href,
+  waves: new URL('../../textures/waves.png', import.meta.url).href,
+};
+
+const capitalised = (name: string): string => name.charAt(0).toUpperCase() + name.slice(1);
+
+export class PatternLibrary {
+  private readonly patterns: Pattern[] = BUILT_IN_PATTERNS.map((name) => ({
+    name,
+    label: capitalised(name),
+    load: (device: GPUDevice) => loadTexture(device, BUILT_IN_URLS[name], `textures/${name}.png`),
+  }));
+  private readonly textures = new Map<string, Promise<LoadedImage>>();
+  private userCount = 0;
+
+  list(): readonly Pattern[] {
+    return this.patterns;
+  }
+
+  has(name: string): boolean {
+    return this.patterns.some((p) => p.name === name);
+  }
+
+  /** The pattern's texture, loading it on first use; rejects with TextureLoadError. */
+  texture(device: GPUDevice, name: string): Promise<LoadedImage> {
+    let pending = this.textures.get(name);
+    if (!pending) {
+      const pattern = this.patterns.find((p) => p.name === name);
+      if (!pattern) return Promise.reject(new TextureLoadError(`unknown pattern ${name}`));
+      pending = pattern.load(device);
+      // A failed load is not cached, so choosing the pattern again retries it.
+      pending.catch(() => this.textures.delete(name));
+      this.textures.set(name, pending);
+    }
+    return pending;
+  }
+
+  /** Decodes a user's image; only an image that can be used joins the menu. */
+  async addImage(device: GPUDevice, blob: Blob, fileName: string): Promise<{ pattern: Pattern; image: LoadedImage }> {
+    const image = await textureFromBlob(device, blob, fileName);
+    this.userCount += 1;
+    const pattern: Pattern = { name: `image-${this.userCount}`, label: fileName, load: () => textureFromBlob(device, blob, fileName) };
+    this.patterns.push(pattern);
+    this.textures.set(pattern.name, Promise.resolve(image));
+    return { pattern, image };
+  }
+
+  /** Forgets every texture (after a device loss they belong to a dead device). */
+  forgetTextures(): void {
+    this.textures.clear();
+  }
+}

@@ -1,0 +1,54 @@
+// window.torusApp, the script API of the scene contract (../shared/scene-contract.md), for tests,
+// benchmarks and anyone driving the app from the console.
+
+import type { Pixels } from '../gpu/canvas-readback';
+import type { ShaderPart } from '../gpu/shader-source';
+import type { TorusApp } from './torus-app';
+
+export interface TorusAppApi {
+  /** Resolves after the first frame's GPU work; rejects (and says so in the page) without WebGPU. */
+  readonly ready: Promise<void>;
+  set(params: Readonly<Record<string, unknown>>): Promise<void>;
+  frame(): Promise<number>;
+  pixels(): Promise<Pixels>;
+  state(): Record<string, string>;
+  readonly debug: {
+    /** Frames submitted to the GPU since the page loaded. */
+    frameCount(): number;
+    /** Compiles WGSL files as the app does; the errors with file and line. */
+    shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]>;
+  };
+}
+
+declare global {
+  interface Window {
+    torusApp: TorusAppApi;
+  }
+}
+
+export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi {
+  const settled = ready.catch(() => undefined);
+  return {
+    ready,
+    async set(params) {
+      await settled;
+      return app.set(params);
+    },
+    async frame() {
+      await ready;
+      return app.frame();
+    },
+    async pixels() {
+      await ready;
+      return app.pixels();
+    },
+    state: () => app.describe(),
+    debug: {
+      frameCount: () => app.frameCount,
+      shaderErrors: async (parts) => {
+        await ready;
+        return app.shaderErrors(parts);
+      },
+    },
+  };
+}

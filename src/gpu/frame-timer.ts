@@ -1,0 +1,55 @@
+// GPU time of a render pass from timestamp queries. One query set and one readback buffer, made
+// once; a frame whose readback is still in flight simply goes untimed.
+
+export class FrameTimer {
+  private readonly querySet: GPUQuerySet;
+  private readonly resolveBuffer: GPUBuffer;
+  private readonly readBuffer: GPUBuffer;
+  private reading = false;
+  private pending = false;
+
+  constructor(device: GPUDevice) {
+    this.querySet = device.createQuerySet({ label: 'FrameTimer.querySet', type: 'timestamp', count: 2 });
+    this.resolveBuffer = device.createBuffer({
+      label: 'FrameTimer.resolve',
+      size: 16,
+      usage: GPUBufferUsage.QUERY_RESOLVE | GPUBufferUsage.COPY_SRC,
+    });
+    this.readBuffer = device.createBuffer({
+      label: 'FrameTimer.read',
+      size: 16,
+      usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST,
+    });
+  }
+
+  /** Timestamp writes for the next pass, or undefined while the previous reading is in flight. */
+  passTimestamps(): GPURenderPassTimestampWrites | GPUComputePassTimestampWrites | undefined {
+    if (this.reading) return undefined;
+    this.pending = true;
+    return { querySet: this.querySet, beginningOfPassWriteIndex: 0, endOfPassWriteIndex: 1 };
+  }
+
+  /** Call after the timed pass, in the same encoder. */
+  resolve(encoder: GPUCommandEncoder): boolean {
+    if (!this.pending) return false;
+    this.pending = false;
+    encoder.resolveQuerySet(this.querySet, 0, 2, this.resolveBuffer, 0);
+    encoder.copyBufferToBuffer(this.resolveBuffer, 0, this.readBuffer, 0, 16);
+    this.reading = true;
+    return true;
+  }
+
+  /** After submit: the pass's GPU time in milliseconds, or null if the timestamps were unusable. */
+  async read(): Promise<number | null> {
+    try {
+      await this.readBuffer.mapAsync(GPUMapMode.READ);
+      const [begin = 0n, end = 0n] = new BigUint64Array(this.readBuffer.getMappedRange());
+      this.readBuffer.unmap();
+      return end > begin ? Number(end - begin) / 1e6 : null;
+    } catch {
+      return null;
+    } finally {
+      this.reading = false;
+    }
+  }
+}

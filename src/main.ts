@@ -1,0 +1,49 @@
+// Entry point: reads the URL, wires the DOM controls to the app, publishes window.torusApp and
+// starts the renderer. Only wiring lives here.
+
+import './style.css';
+import { TorusApp } from './app/torus-app';
+import { createTorusApi } from './app/torus-api';
+import { GpuUnavailableError } from './gpu/gpu-context';
+import { parseQuery } from './scene/params';
+import { DEFAULT_STATE } from './scene/state';
+import { bindControls, fillPatternMenu } from './ui/controls';
+import { showFatalError } from './ui/fatal-error';
+import { Notices } from './ui/notices';
+
+function element<T extends HTMLElement>(selector: string): T {
+  const found = document.querySelector<T>(selector);
+  if (!found) throw new Error(`index.html has no ${selector}`);
+  return found;
+}
+
+const canvas = element<HTMLCanvasElement>('#view');
+const loading = element<HTMLElement>('#loading');
+const fatalPanel = element<HTMLElement>('#fatal');
+const notices = new Notices(element<HTMLElement>('#notices'));
+
+const prefersStill = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
+const defaults = { ...DEFAULT_STATE, animate: !prefersStill };
+const parsed = parseQuery(window.location.search, defaults);
+for (const warning of parsed.warnings) console.warn(warning);
+
+const app = new TorusApp(canvas, (message) => notices.show(message), parsed.state);
+const ready = app.start().then(
+  () => {
+    loading.hidden = true;
+  },
+  (error: unknown) => {
+    loading.hidden = true;
+    const message = error instanceof Error ? error.message : String(error);
+    if (error instanceof GpuUnavailableError) console.warn(message);
+    else console.error(error);
+    showFatalError(fatalPanel, canvas, message);
+    throw error;
+  },
+);
+ready.catch(() => undefined);
+window.torusApp = createTorusApi(app, ready);
+
+const report = (error: unknown): void => notices.show(error instanceof Error ? error.message : String(error));
+fillPatternMenu(element<HTMLSelectElement>('#pattern'), app.patterns.list());
+bindControls(app, { pattern: element<HTMLSelectElement>('#pattern'), texture: element<HTMLButtonElement>('#texture') }, report);

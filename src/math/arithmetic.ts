@@ -1,0 +1,28 @@
+// Arithmetic with a chosen rounding, so one CPU twin of a shader routine runs both in double
+// precision and in float32 emulation (every operation rounded with Math.fround, as on the GPU
+// without fused multiply-adds).
+
+export interface Arithmetic {
+  readonly bits: 32 | 64;
+  round(x: number): number;
+  add(a: number, b: number): number;
+  sub(a: number, b: number): number;
+  mul(a: number, b: number): number;
+  div(a: number, b: number): number;
+  sqrt(a: number): number;
+}
+
+function arithmetic(bits: 32 | 64, round: (x: number) => number): Arithmetic {
+  return {
+    bits,
+    round,
+    add: (a, b) => round(a + b),
+    sub: (a, b) => round(a - b),
+    mul: (a, b) => round(a * b),
+    div: (a, b) => round(a / b),
+    sqrt: (a) => round(Math.sqrt(a)),
+  };
+}
+
+export const FLOAT64 = arithmetic(64, (x) => x);
+export const FLOAT32 = arithmetic(32, Math.fround);

@@ -1,0 +1,118 @@
+// Float64 reference renderer of the scene contract, independent of the shader's algorithm: the
+// contract's camera rays, moved into the torus frame in double precision and sphere-traced on the
+// exact signed distance h(p) = |p - core circle| - r, which is 1-Lipschitz, so a step of |h| never
+// crosses the surface. A pixel is ambiguous when, with r scaled by 1 ± 0.001, its hit/miss flips
+// or its first-hit distance jumps by more than 1 %: a ray grazing a tube that float32 cannot decide.
+
+import { cameraBasis, primaryRayDir } from '../scene/camera';
+import { apply, transpose, worldFromObject } from './rotation';
+import { add, dot, normalize, scale, type Vec3 } from './vec3';
+
+export interface ReferenceScene {
+  readonly majorRadius: number;
+  readonly minorRadius: number;
+  readonly eye: Vec3;
+  readonly target: Vec3;
+  readonly fov: number;
+  readonly tilt: number;
+  readonly spin: number;
+  readonly width: number;
+  readonly height: number;
+}
+
+export interface ReferenceHit {
+  /** World distance from the eye, or null for a miss. */
+  readonly distance: number | null;
+  /** The march ran out of steps (a ray crawling along a surface). */
+  readonly unresolved: boolean;
+}
+
+/** Relative change of r for the ambiguity test, and the distance jump that counts. */
+export const AMBIGUITY_RADIUS_CHANGE = 1e-3;
+export const AMBIGUITY_DISTANCE_JUMP = 0.01;
+const MAX_STEPS = 200_000;
+
+/** Signed distance to the torus of tube radius rho in the R = 1 frame. */
+export function torusDistance(p: Vec3, rho: number): number {
+  return Math.hypot(Math.hypot(p[0], p[2]) - 1, p[1]) - rho;
+}
+
+/** Outward unit normal at p (R = 1 frame). */
+export function referenceNormal(p: Vec3): Vec3 {
+  const s = Math.hypot(p[0], p[2]);
+  return normalize([p[0] - p[0] / s, p[1], p[2] - p[2] / s]);
+}
+
+/** First t > 0 of o + t·d (|d| = 1) on the torus, by sphere tracing from the bounding sphere. */
+export function sphereTrace(o: Vec3, d: Vec3, rho: number): { t: number | null; unresolved: boolean } {
+  const b = dot(o, d);
+  const c = dot(o, o) - (1 + rho) ** 2;
+  const disc = b * b - c;
+  if (disc <= 0) return { t: null, unresolved: false };
+  const root = Math.sqrt(disc);
+  const far = -b + root;
+  if (far <= 0) return { t: null, unresolved: false };
+  // Converged within a billionth of the tube radius.
+  const epsilon = 1e-9 * rho;
+  let t = Math.max(0, -b - root);
+  for (let step = 0; step < MAX_STEPS; step++) {
+    const h = torusDistance(add(o, scale(d, t)), rho);
+    if (Math.abs(h) <= epsilon) return { t, unresolved: false };
+    t += Math.abs(h);
+    if (t > far) return { t: null, unresolved: false };
+  }
+  return { t: null, unresolved: true };
+}
+
+export interface ReferenceImage {
+  readonly width: number;
+  readonly height: number;
+  /** 1 where the ray hits. */
+  readonly hit: Uint8Array;
+  /** 1 where the pixel is left out as ambiguous. */
+  readonly ambiguous: Uint8Array;
+  /** World normal per pixel (xyz), zero for misses. */
+  readonly normal: Float64Array;
+  /** World distance from the eye per pixel, NaN for misses. */
+  readonly distance: Float64Array;
+}
+
+/** Rays of the scene's pixels in the torus's R = 1 frame, and the map of normals back to world. */
+export function referenceCamera(scene: ReferenceScene): { ray(i: number, j: number): { origin: Vec3; dir: Vec3 }; toWorld(n: Vec3): Vec3 } {
+  const pose = worldFromObject(scene.tilt, scene.spin);
+  const objectFromWorld = transpose(pose);
+  const basis = cameraBasis(scene.eye, scene.target);
+  const origin = scale(apply(objectFromWorld, scene.eye), 1 / scene.majorRadius);
+  return {
+    ray: (i, j) => ({ origin, dir: apply(objectFromWorld, primaryRayDir(basis, i, j, scene.width, scene.height, scene.fov)) }),
+    toWorld: (n) => apply(pose, n),
+  };
+}
+
+export function renderReference(scene: ReferenceScene): ReferenceImage {
+  const { width, height } = scene;
+  const rho = scene.minorRadius / scene.majorRadius;
+  const hit = new Uint8Array(width * height);
+  const ambiguous = new Uint8Array(width * height);
+  const normal = new Float64Array(width * height * 3);
+  const distance = new Float64Array(width * height).fill(Number.NaN);
+  const camera = referenceCamera(scene);
+  for (let j = 0; j < height; j++) {
+    for (let i = 0; i < width; i++) {
+      const at = j * width + i;
+      const ray = camera.ray(i, j);
+      const main = sphereTrace(ray.origin, ray.dir, rho);
+      const thinner = sphereTrace(ray.origin, ray.dir, rho * (1 - AMBIGUITY_RADIUS_CHANGE));
+      const thicker = sphereTrace(ray.origin, ray.dir, rho * (1 + AMBIGUITY_RADIUS_CHANGE));
+      const hits = [main.t, thinner.t, thicker.t].map((t) => t !== null);
+      const jumps = main.t !== null && [thinner.t, thicker.t].some((t) => t !== null && Math.abs(t - (main.t ?? 0)) > AMBIGUITY_DISTANCE_JUMP * (main.t ?? 0));
+      ambiguous[at] = main.unresolved || thinner.unresolved || thicker.unresolved || hits.some((h) => h !== hits[0]) || jumps ? 1 : 0;
+      if (main.t !== null) {
+        hit[at] = 1;
+        distance[at] = main.t * scene.majorRadius;
+        normal.set(camera.toWorld(referenceNormal(add(ray.origin, scale(ray.dir, main.t)))), at * 3);
+      }
+    }
+  }
+  return { width, height, hit, ambiguous, normal, distance };
+}

@@ -1,0 +1,90 @@
+// The scene state: everything a picture depends on, in the units and names of the scene contract
+// (../shared/scene-contract.md). Angles in degrees; radii and positions in world units.
+
+import type { Vec3 } from '../math/vec3';
+
+export const VIEWS = ['shaded', 'normal', 'mask', 'uv', 'depth'] as const;
+export const FILTERS = ['nearest', 'linear', 'trilinear', 'anisotropic'] as const;
+export const LIGHT_FRAMES = ['object', 'world'] as const;
+export const SOLVERS = ['robust', 'classic'] as const;
+export const BUILT_IN_PATTERNS = ['checkered', 'geometric', 'waves'] as const;
+
+export type View = (typeof VIEWS)[number];
+export type Filter = (typeof FILTERS)[number];
+export type LightFrame = (typeof LIGHT_FRAMES)[number];
+export type Solver = (typeof SOLVERS)[number];
+
+export interface CanvasSize {
+  readonly width: number;
+  readonly height: number;
+}
+
+export interface SceneState {
+  readonly majorRadius: number;
+  readonly minorRadius: number;
+  /** Camera position; `null` frames the torus from the default direction for the canvas aspect. */
+  readonly eye: Vec3 | null;
+  readonly target: Vec3;
+  /** Vertical field of view. */
+  readonly fov: number;
+  readonly tilt: number;
+  readonly spin: number;
+  /** Direction towards the light: azimuth and elevation. */
+  readonly light: readonly [number, number];
+  readonly lightFrame: LightFrame;
+  readonly pattern: string;
+  readonly texture: boolean;
+  readonly view: View;
+  readonly aa: boolean;
+  readonly filter: Filter;
+  /** Fixed drawing-buffer size in device pixels; `null` fills the page area. */
+  readonly size: CanvasSize | null;
+  /** `false` holds time still. */
+  readonly animate: boolean;
+  /** Degrees per second of animated time. */
+  readonly spinSpeed: number;
+  readonly tiltSpeed: number;
+  readonly lightSpeed: number;
+  /** Diagnostic: the intersection routine (`classic` is the closed-form baseline). */
+  readonly solver: Solver;
+}
+
+export const DEFAULT_MINOR_RATIO = 0.4;
+export const MIN_MINOR_RATIO = 1e-4;
+export const MAX_COORDINATE = 1e6;
+export const MAX_CANVAS_SIZE = 4096;
+
+export const DEFAULT_STATE: SceneState = {
+  majorRadius: 1,
+  minorRadius: DEFAULT_MINOR_RATIO,
+  eye: null,
+  target: [0, 0, 0],
+  fov: 45,
+  tilt: 28,
+  spin: 20,
+  light: [50, 40],
+  lightFrame: 'object',
+  pattern: 'checkered',
+  texture: true,
+  view: 'shaded',
+  aa: false,
+  filter: 'nearest',
+  size: null,
+  animate: true,
+  spinSpeed: 24,
+  tiltSpeed: 0,
+  lightSpeed: 0,
+  solver: 'robust',
+};
+
+/** Direction the default camera looks from, relative to the target. */
+export const DEFAULT_VIEW_DIRECTION: Vec3 = [0, 0.55, 1];
+
+/** The angles of the pose after `seconds` of animated time. */
+export function poseAt(state: SceneState, seconds: number): { tilt: number; spin: number; light: readonly [number, number] } {
+  return {
+    tilt: state.tilt + state.tiltSpeed * seconds,
+    spin: state.spin + state.spinSpeed * seconds,
+    light: [state.light[0] + state.lightSpeed * seconds, state.light[1]],
+  };
+}

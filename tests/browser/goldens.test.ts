@@ -1,0 +1,64 @@
+// Golden images of the app's pictures at 256×256 with time frozen: each pattern with the texture
+// on, the plain albedo with it off, and the normal and uv debug views. Run
+// `npm run golden:update` to change them (and the README screenshot), then look at
+// tests/output/screenshots/.
+
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { BrowserSession, type AppPage } from './support/browser-session';
+import { ROOT_DIR, expectGolden } from './support/golden';
+import { readCanvas } from './support/images';
+import { resolve } from 'node:path';
+
+const BASE = 'size=256x256&animate=0';
+
+const PICTURES: [name: string, query: string][] = [
+  ['checkered', `${BASE}&pattern=checkered`],
+  ['geometric', `${BASE}&pattern=geometric`],
+  ['waves', `${BASE}&pattern=waves`],
+  ['texture-off', `${BASE}&texture=0`],
+  ['view-normal', `${BASE}&view=normal`],
+  ['view-uv', `${BASE}&view=uv`],
+];
+
+let session: BrowserSession;
+
+beforeAll(async () => {
+  session = await BrowserSession.start();
+});
+
+afterAll(async () => {
+  await session?.close();
+});
+
+async function render(query: string): Promise<{ app: AppPage; image: Awaited<ReturnType<typeof readCanvas>> }> {
+  const app = await session.open(query);
+  const image = await readCanvas(app.page);
+  return { app, image };
+}
+
+describe('golden images', () => {
+  for (const [name, query] of PICTURES) {
+    it(name, async () => {
+      const { app, image } = await render(query);
+      expect(image.width).toBe(256);
+      expect(image.height).toBe(256);
+      expectGolden(name, image);
+      expect(app.problems).toEqual([]);
+      await app.page.close();
+    });
+  }
+
+  it('draws the same picture twice in a row', async () => {
+    const app = await session.open(`${BASE}&pattern=waves`);
+    const first = await readCanvas(app.page);
+    const second = await readCanvas(app.page);
+    expect(Buffer.compare(Buffer.from(first.data), Buffer.from(second.data))).toBe(0);
+    await app.page.close();
+  });
+
+  it('matches the README screenshot (docs/screenshot.png, the default view)', async () => {
+    const { app, image } = await render('size=720x440&animate=0');
+    expectGolden('readme-screenshot', image, resolve(ROOT_DIR, 'docs/screenshot.png'));
+    await app.page.close();
+  });
+});

@@ -1,0 +1,67 @@
+// Texture angles: the float32 twin recovers phi and theta of points built from known angles,
+// and u, v follow the contract's fract(angle / 2π) with no jump other than the wrap.
+
+import { describe, expect, it } from 'vitest';
+import { FLOAT32, FLOAT64 } from '../../../src/math/arithmetic';
+import { torusAngles, torusPoint, torusUv } from '../../../src/math/torus-angles';
+import { referenceNormal } from '../../../src/math/reference-tracer';
+import { torusNormal } from '../../../src/math/torus-intersect';
+import { angleDegrees } from '../../../src/math/vec3';
+import { logUniform, seededRandom, uniform } from '../../support/random';
+
+const wrapped = (a: number, b: number) => Math.abs(Math.atan2(Math.sin(a - b), Math.cos(a - b)));
+
+describe('torus angles', () => {
+  it('recovers (phi, theta) of 5000 random surface points within 2e-6 rad in float32', () => {
+    const random = seededRandom(7);
+    let worst = 0;
+    for (let k = 0; k < 5000; k++) {
+      const rho = logUniform(random, 0.002, 0.95);
+      const phi = uniform(random, -Math.PI, Math.PI);
+      const theta = uniform(random, -Math.PI, Math.PI);
+      const p = torusPoint(phi, theta, rho).map(Math.fround) as unknown as [number, number, number];
+      const [phi32, theta32] = torusAngles(p, FLOAT32);
+      // theta's error scales with the float32 resolution of the point relative to the tube.
+      worst = Math.max(worst, wrapped(phi32, phi), wrapped(theta32, theta) * rho);
+    }
+    expect(worst).toBeLessThan(2e-6);
+  });
+
+  it('maps angles to u, v in [0, 1) as in the contract', () => {
+    const cases: [number, number, number, number][] = [
+      [0, 0, 0, 0],
+      [Math.PI / 2, Math.PI / 2, 0.25, 0.25],
+      [-Math.PI / 2, -Math.PI / 2, 0.75, 0.75],
+      [Math.PI, -Math.PI, 0.5, 0.5],
+    ];
+    for (const [phi, theta, u, v] of cases) {
+      const [u64, v64] = torusUv([phi, theta], FLOAT64);
+      expect(u64).toBeCloseTo(u, 12);
+      expect(v64).toBeCloseTo(v, 12);
+      const [u32, v32] = torusUv([phi, theta], FLOAT32);
+      expect(u32).toBeGreaterThanOrEqual(0);
+      expect(u32).toBeLessThanOrEqual(1);
+      expect(Math.min(Math.abs(u32 - u), 1 - Math.abs(u32 - u))).toBeLessThan(1e-6);
+      expect(Math.min(Math.abs(v32 - v), 1 - Math.abs(v32 - v))).toBeLessThan(1e-6);
+    }
+  });
+
+  it('puts theta = 0 on the outer equator and phi = 0 on +X', () => {
+    expect(torusAngles([1.3, 0, 0], FLOAT64)).toEqual([0, 0]);
+    expect(torusAngles([0, 0.3, 1], FLOAT64)).toEqual([Math.PI / 2, Math.PI / 2]);
+  });
+
+  it('gives the outward normal of points built from known angles', () => {
+    const random = seededRandom(11);
+    for (let k = 0; k < 2000; k++) {
+      const rho = logUniform(random, 0.002, 0.95);
+      const phi = uniform(random, -Math.PI, Math.PI);
+      const theta = uniform(random, -Math.PI, Math.PI);
+      const p = torusPoint(phi, theta, rho);
+      const exact: [number, number, number] = [Math.cos(theta) * Math.cos(phi), Math.sin(theta), Math.cos(theta) * Math.sin(phi)];
+      expect(angleDegrees(referenceNormal(p), exact)).toBeLessThan(1e-9);
+      const p32 = p.map(Math.fround) as unknown as [number, number, number];
+      expect(angleDegrees(torusNormal(p32, FLOAT32), exact)).toBeLessThan(0.01);
+    }
+  });
+});

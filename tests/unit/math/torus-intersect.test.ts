@@ -1,0 +1,143 @@
+// The CPU twin of the shader's intersection against the float64 sphere-traced reference:
+// properties over seeded random camera rays (distance 1.2 to 2000 radii, r/R 0.002 to 0.95),
+// in double precision and in float32 emulation, plus named cases with known answers.
+
+import { describe, expect, it } from 'vitest';
+import { FLOAT32, FLOAT64, type Arithmetic } from '../../../src/math/arithmetic';
+import { referenceNormal, sphereTrace, AMBIGUITY_RADIUS_CHANGE } from '../../../src/math/reference-tracer';
+import { hitPoint, intersectTorus, primaryRay, rayFromPoint, torusNormal } from '../../../src/math/torus-intersect';
+import { angleDegrees, normalize, sub, type Vec3 } from '../../../src/math/vec3';
+import { cameraBasis, primaryRayDir, traceFrame } from '../../../src/scene/camera';
+import { logUniform, seededRandom, uniform, unitVector, type Random } from '../../support/random';
+
+const IDENTITY = [
+  [1, 0, 0],
+  [0, 1, 0],
+  [0, 0, 1],
+] as const;
+
+interface Case {
+  readonly eye: Vec3;
+  readonly target: Vec3;
+  readonly fov: number;
+  readonly rho: number;
+  readonly pixel: [number, number];
+}
+
+const VIEWPORT: [number, number] = [64, 48];
+
+/** A camera ray of the kind the shader traces: the torus fills the frame at any distance. */
+function randomCase(random: Random): Case {
+  const rho = logUniform(random, 0.002, 0.95);
+  const inside = random() < 0.2;
+  const distance = inside ? uniform(random, 0, 1.3) : logUniform(random, 1.2, 2000);
+  const eye = unitVector(random).map((c) => c * distance) as unknown as Vec3;
+  const target = unitVector(random).map((c) => c * uniform(random, 0, 1 + rho)) as unknown as Vec3;
+  const span = Math.hypot(...sub(target, eye));
+  const fov = Math.min(120, (2 * Math.atan(1.3 / Math.max(span, 1e-3)) * 180) / Math.PI);
+  return { eye, target, fov, rho, pixel: [Math.floor(random() * VIEWPORT[0]), Math.floor(random() * VIEWPORT[1])] };
+}
+
+/** The twin's answer, built from float32-rounded uniforms as the shader would see them. */
+function traceTwin(c: Case, A: Arithmetic) {
+  const basis = cameraBasis(c.eye, c.target);
+  const frame = traceFrame(basis, c.eye, IDENTITY, 1, c.fov, VIEWPORT[0] / VIEWPORT[1]);
+  const f = (v: Vec3): Vec3 => v.map(A.round) as unknown as Vec3;
+  const ray = primaryRay(
+    [c.pixel[0] + 0.5, c.pixel[1] + 0.5],
+    VIEWPORT,
+    [A.round(frame.tanHalfFovX), A.round(frame.tanHalfFovY)],
+    f(frame.right),
+    f(frame.up),
+    f(frame.forward),
+    f(frame.centreInCamera),
+    A,
+  );
+  const hit = intersectTorus(ray, A.round(c.rho), A);
+  return { ...hit, normal: hit.found ? torusNormal(hitPoint(ray, hit.t, A), A) : null, distance: hit.t - ray.tMin };
+}
+
+function traceReference(c: Case) {
+  const dir = primaryRayDir(cameraBasis(c.eye, c.target), c.pixel[0], c.pixel[1], VIEWPORT[0], VIEWPORT[1], c.fov);
+  const at = (rho: number) => sphereTrace(c.eye, dir, rho).t;
+  const t = at(c.rho);
+  const variants = [at(c.rho * (1 - AMBIGUITY_RADIUS_CHANGE)), at(c.rho * (1 + AMBIGUITY_RADIUS_CHANGE))];
+  const ambiguous = variants.some((v) => (v === null) !== (t === null) || (v !== null && t !== null && Math.abs(v - t) > 0.01 * t));
+  const normal = t === null ? null : referenceNormal([c.eye[0] + t * dir[0], c.eye[1] + t * dir[1], c.eye[2] + t * dir[2]]);
+  return { t, ambiguous, normal };
+}
+
+function wrongRays(A: Arithmetic, seed: number, count: number) {
+  const random = seededRandom(seed);
+  const wrong: string[] = [];
+  let hits = 0;
+  let decided = 0;
+  let maxIterations = 0;
+  let totalIterations = 0;
+  for (let k = 0; k < count; k++) {
+    const c = randomCase(random);
+    const reference = traceReference(c);
+    if (reference.ambiguous) continue;
+    decided++;
+    const twin = traceTwin(c, A);
+    maxIterations = Math.max(maxIterations, twin.iterations);
+    totalIterations += twin.iterations;
+    const label = `case ${k} (seed ${seed}): ${JSON.stringify(c)}`;
+    if ((reference.t !== null) !== twin.found) {
+      wrong.push(`${label}: reference ${reference.t === null ? 'miss' : `hit at ${reference.t}`}, twin ${twin.found ? `hit at ${twin.distance}` : 'miss'}`);
+      continue;
+    }
+    if (reference.normal && twin.normal) {
+      hits++;
+      const angle = angleDegrees(reference.normal, twin.normal);
+      if (angle > 2) wrong.push(`${label}: normal ${angle.toFixed(2)}° off`);
+    }
+  }
+  console.log(`${A.bits}-bit twin: ${decided} decided rays, ${hits} hits, ${wrong.length} wrong; Newton steps mean ${(totalIterations / decided).toFixed(2)}, max ${maxIterations}`);
+  return { wrong, hits, decided, maxIterations };
+}
+
+describe('intersectTorus twin against the float64 reference', () => {
+  it('is exact in double precision on 6000 random camera rays', () => {
+    const result = wrongRays(FLOAT64, 1, 6000);
+    expect(result.wrong).toEqual([]);
+    expect(result.hits).toBeGreaterThan(800);
+  });
+
+  it('is exact in float32 emulation on 6000 random camera rays', () => {
+    const result = wrongRays(FLOAT32, 2, 6000);
+    expect(result.wrong).toEqual([]);
+    expect(result.hits).toBeGreaterThan(800);
+    expect(result.maxIterations).toBeLessThanOrEqual(48);
+  });
+});
+
+describe('intersectTorus named cases', () => {
+  const rho = 0.25;
+  const cases: { name: string; start: Vec3; dir: Vec3; rho: number; t: number | null }[] = [
+    { name: 'from outside along -x through the outer equator', start: [5, 0, 0], dir: [-1, 0, 0], rho, t: 5 - 1.25 },
+    { name: 'from the centre of the hole', start: [0, 0, 0], dir: [1, 0, 0], rho, t: 0.75 },
+    { name: 'from inside the tube, upwards', start: [1, 0, 0], dir: [0, 1, 0], rho, t: 0.25 },
+    { name: 'down the axis: through the hole', start: [0, 50, 0], dir: [0, -1, 0], rho, t: null },
+    { name: 'down onto the top of the tube', start: [-1, 50, 0], dir: [0, -1, 0], rho, t: 50 - 0.25 },
+    { name: 'level, 1 % below the top of the tube', start: [-5, 0.99 * rho, 0], dir: [1, 0, 0], rho, t: 5 - 1 - rho * Math.sqrt(1 - 0.99 ** 2) },
+    { name: 'level, 1 % above the top of the tube', start: [-5, 1.01 * rho, 0], dir: [1, 0, 0], rho, t: null },
+    { name: 'thin tube from 2000 radii', start: [0, 0, 2000], dir: normalize([1 - 2000 * 0, 0.001, -2000]), rho: 0.002, t: null },
+  ];
+  for (const c of cases) {
+    it(c.name, () => {
+      for (const A of [FLOAT64, FLOAT32]) {
+        const ray = rayFromPoint(c.start.map(A.round) as unknown as Vec3, c.dir.map(A.round) as unknown as Vec3, A);
+        const hit = intersectTorus(ray, A.round(c.rho), A);
+        const expected = c.t ?? sphereTrace(c.start, c.dir, c.rho).t;
+        expect(hit.found, `${A.bits}-bit`).toBe(expected !== null);
+        if (expected !== null) {
+          expect(Math.abs(hit.t - ray.tMin - expected), `${A.bits}-bit distance`).toBeLessThan(A.bits === 32 ? 1e-4 * c.start.reduce((s, v) => s + Math.abs(v), 1) : 1e-7);
+          const normal = torusNormal(hitPoint(ray, hit.t, A), A);
+          const p: Vec3 = [c.start[0] + expected * c.dir[0], c.start[1] + expected * c.dir[1], c.start[2] + expected * c.dir[2]];
+          expect(angleDegrees(normal, referenceNormal(p))).toBeLessThan(A.bits === 32 ? 0.05 : 1e-6);
+        }
+      }
+    });
+  }
+});
