@@ -122,8 +122,13 @@ fn intersectTorus(ray: TraceRay, rho: f32) -> TorusHit {
   }
 
   // Pieces [lo, cut0] convex, [cut0, cut1] concave, [cut1, hi] convex, searched left to right.
+  // Where the bounds cut the ray, the torus is outside or touching (F ≥ 0): a negative F there is
+  // rounding next to a root, so it counts as 0, a root at that end.
   var a = lo;
   var fa = torusField(ray.origin + a * ray.dir, rho);
+  if (lo > ray.tMin) {
+    fa.x = max(fa.x, 0.0);
+  }
   for (var piece = 0; piece < 3; piece++) {
     var b = hi;
     if (piece == 0) {
@@ -132,7 +137,10 @@ fn intersectTorus(ray: TraceRay, rho: f32) -> TorusHit {
       b = cut1;
     }
     if (b > a) {
-      let fb = torusField(ray.origin + b * ray.dir, rho);
+      var fb = torusField(ray.origin + b * ray.dir, rho);
+      if (b == hi) {
+        fb.x = max(fb.x, 0.0);
+      }
       let hit = rootInPiece(ray, coefficients, rho, a, b, fa, fb, select(1.0, -1.0, piece == 1));
       if (hit.found) {
         return hit;

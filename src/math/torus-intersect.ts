@@ -129,14 +129,16 @@ export function intersectTorus(ray: TraceRay, rho: number, A: Arithmetic = FLOAT
     acceptUnconverged: (f) => Math.abs(f.safeStep) <= A.mul(1e-3, rho),
   };
 
+  // Where the bounds cut the ray, F ≥ 0: a negative F there is rounding next to a root.
+  const atBound = (f: { value: number; safeStep: number }) => ({ ...f, value: Math.max(f.value, 0) });
   let iterations = 0;
   let a = lo;
-  let fa = fn.sample(a);
+  let fa = lo > ray.tMin ? atBound(fn.sample(a)) : fn.sample(a);
   const ends = [cut0, cut1, hi];
   for (let piece = 0; piece < 3; piece++) {
     const b = ends[piece] ?? hi;
     if (b > a) {
-      const fb = fn.sample(b);
+      const fb = b === hi ? atBound(fn.sample(b)) : fn.sample(b);
       const search = firstRootInPiece(fn, A, a, b, fa, fb, piece === 1 ? -1 : 1, limits);
       iterations += search.iterations;
       if (search.found) return { found: true, t: search.t, iterations };

@@ -26,13 +26,36 @@ interface Case {
 
 const VIEWPORT: [number, number] = [64, 48];
 
+/**
+ * A point where the bounds touch the torus (the top or bottom circle of the tube, where the slab
+ * |y| ≤ r cuts rays, or the outer equator, where the bounding sphere does), nudged by up to 1e-6·r.
+ */
+function boundaryPoint(random: Random, rho: number): Vec3 {
+  const phi = uniform(random, -Math.PI, Math.PI);
+  const nudge = uniform(random, -1e-6, 1e-6) * rho;
+  if (random() < 0.5) {
+    const y = (random() < 0.5 ? 1 : -1) * (rho + nudge);
+    return [Math.cos(phi), y, Math.sin(phi)];
+  }
+  const s = 1 + rho + nudge;
+  return [s * Math.cos(phi), 0, s * Math.sin(phi)];
+}
+
 /** A camera ray of the kind the shader traces: the torus fills the frame at any distance. */
 function randomCase(random: Random): Case {
   const rho = logUniform(random, 0.002, 0.95);
-  const inside = random() < 0.2;
-  const distance = inside ? uniform(random, 0, 1.3) : logUniform(random, 1.2, 2000);
-  const eye = unitVector(random).map((c) => c * distance) as unknown as Vec3;
-  const target = unitVector(random).map((c) => c * uniform(random, 0, 1 + rho)) as unknown as Vec3;
+  const where = random();
+  const distance = where < 0.2 ? uniform(random, 0, 1.3) : logUniform(random, 1.2, 2000);
+  const inTube = (): Vec3 => {
+    const phi = uniform(random, -Math.PI, Math.PI);
+    const [x, y] = [uniform(random, -0.9, 0.9) * rho, uniform(random, -0.9, 0.9) * rho];
+    return [(1 + x) * Math.cos(phi), y, (1 + x) * Math.sin(phi)];
+  };
+  const eye = where < 0.1 ? inTube() : (unitVector(random).map((c) => c * distance) as unknown as Vec3);
+  const target =
+    random() < 0.3
+      ? boundaryPoint(random, rho)
+      : (unitVector(random).map((c) => c * uniform(random, 0, 1 + rho)) as unknown as Vec3);
   const span = Math.hypot(...sub(target, eye));
   const fov = Math.min(120, (2 * Math.atan(1.3 / Math.max(span, 1e-3)) * 180) / Math.PI);
   return { eye, target, fov, rho, pixel: [Math.floor(random() * VIEWPORT[0]), Math.floor(random() * VIEWPORT[1])] };
@@ -98,16 +121,16 @@ function wrongRays(A: Arithmetic, seed: number, count: number) {
 }
 
 describe('intersectTorus twin against the float64 reference', () => {
-  it('is exact in double precision on 6000 random camera rays', () => {
-    const result = wrongRays(FLOAT64, 1, 6000);
+  it('is exact in double precision on 20000 random camera rays', () => {
+    const result = wrongRays(FLOAT64, 1, 20000);
     expect(result.wrong).toEqual([]);
-    expect(result.hits).toBeGreaterThan(800);
+    expect(result.hits).toBeGreaterThan(3000);
   });
 
-  it('is exact in float32 emulation on 6000 random camera rays', () => {
-    const result = wrongRays(FLOAT32, 2, 6000);
+  it('is exact in float32 emulation on 20000 random camera rays', () => {
+    const result = wrongRays(FLOAT32, 2, 20000);
     expect(result.wrong).toEqual([]);
-    expect(result.hits).toBeGreaterThan(800);
+    expect(result.hits).toBeGreaterThan(3000);
     expect(result.maxIterations).toBeLessThanOrEqual(48);
   });
 });
