@@ -14,24 +14,17 @@ struct Frame {
   eyeInObject: vec3f,      // R = 1 units
   ambient: f32,
   lightInObject: vec3f,    // unit, towards the light
-  view: u32,               // VIEW_* below
+  shininess: f32,
   albedo: vec3f,           // linear colour of the untextured surface
-  flags: u32,              // FLAG_* below
   worldFromObject: mat3x3f,
   textureRepeat: vec2f,    // whole repeat counts along u and v
   viewportSize: vec2f,     // drawing buffer in pixels
-  background: vec3f,       // linear colour
-  shininess: f32,
+  background: vec3f,       // sRGB-encoded, exactly what a miss writes (and the pass clears to)
 }
-
-const VIEW_SHADED: u32 = 0u;
-const VIEW_NORMAL: u32 = 1u;
-const VIEW_MASK: u32 = 2u;
-const VIEW_UV: u32 = 3u;
-const VIEW_DEPTH: u32 = 4u;
-
-const FLAG_TEXTURE: u32 = 1u;
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var patternTexture: texture_2d<f32>;
 @group(0) @binding(2) var patternSampler: sampler;
+
+// Solver benchmark only (shaders/solver-bench.wgsl): one result per ray.
+@group(1) @binding(0) var<storage, read_write> benchDistances: array<f32>;

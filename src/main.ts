@@ -9,6 +9,7 @@ import { parseQuery } from './scene/params';
 import { DEFAULT_STATE } from './scene/state';
 import { bindControls, fillPatternMenu } from './ui/controls';
 import { showFatalError } from './ui/fatal-error';
+import { FrameStats } from './ui/frame-stats';
 import { Notices } from './ui/notices';
 
 function element<T extends HTMLElement>(selector: string): T {
@@ -43,6 +44,11 @@ const ready = app.start().then(
 );
 ready.catch(() => undefined);
 window.torusApp = createTorusApi(app, ready);
+
+const frameStats = new FrameStats(element<HTMLElement>('#frame-stats'));
+app.onFrame = (milliseconds, gpu) => frameStats.record(milliseconds, gpu);
+frameStats.show(parsed.state.stats);
+app.subscribe((state) => frameStats.show(state.stats));
 
 const report = (error: unknown): void => notices.show(error instanceof Error ? error.message : String(error));
 fillPatternMenu(element<HTMLSelectElement>('#pattern'), app.patterns.list());

@@ -3,6 +3,8 @@
 
 import type { Pixels } from '../gpu/canvas-readback';
 import type { ShaderPart } from '../gpu/shader-source';
+import type { SolverBenchResult } from '../gpu/solver-bench';
+import type { Solver } from '../scene/state';
 import type { TorusApp } from './torus-app';
 
 export interface TorusAppApi {
@@ -15,6 +17,10 @@ export interface TorusAppApi {
   readonly debug: {
     /** Frames submitted to the GPU since the page loaded. */
     frameCount(): number;
+    /** Draws the benchmark floor, a constant-colour full-screen pass; its GPU milliseconds. */
+    floorFrame(): Promise<number>;
+    /** Intersects every pixel ray of the current camera at width×height with one solver, alone. */
+    benchSolver(width: number, height: number, solver: Solver): Promise<SolverBenchResult>;
     /** Compiles WGSL files as the app does; the errors with file and line. */
     shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]>;
   };
@@ -45,6 +51,14 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
     state: () => app.describe(),
     debug: {
       frameCount: () => app.frameCount,
+      floorFrame: async () => {
+        await ready;
+        return app.floorFrame();
+      },
+      benchSolver: async (width, height, solver) => {
+        await ready;
+        return app.benchSolver(width, height, solver);
+      },
       shaderErrors: async (parts) => {
         await ready;
         return app.shaderErrors(parts);

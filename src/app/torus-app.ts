@@ -3,14 +3,17 @@
 // controls; they talk to it through `set` and `subscribe`.
 
 import { CanvasReadback, type Pixels } from '../gpu/canvas-readback';
+import { FloorRenderer } from '../gpu/floor-renderer';
 import { FrameTimer } from '../gpu/frame-timer';
+import { SolverBench, type SolverBenchResult } from '../gpu/solver-bench';
 import { GpuUnavailableError, requestGpu, type GpuContext } from '../gpu/gpu-context';
 import { fallbackTexture } from '../gpu/textures';
 import { ShaderCompileError, assembleShader, compileShader, type ShaderPart } from '../gpu/shader-source';
 import { TorusRenderer } from '../gpu/torus-renderer';
-import { frameValues, resolveEye } from '../scene/frame-values';
+import { framePlan, frameValues, resolveEye } from '../scene/frame-values';
+import { shaderVariant, variantKey } from '../scene/shader-variant';
 import { applyParams, formatState, type ParamInput } from '../scene/params';
-import { MAX_CANVAS_SIZE, poseAt, type SceneState } from '../scene/state';
+import { MAX_CANVAS_SIZE, poseAt, type SceneState, type Solver } from '../scene/state';
 import { AnimationClock } from './animation-clock';
 import { CanvasSizer } from './canvas-sizer';
 import { PatternLibrary } from './pattern-library';
@@ -24,6 +27,13 @@ interface Gpu {
   readonly fallback: GPUTexture;
 }
 
+interface FrameResult {
+  readonly milliseconds: number;
+  /** The milliseconds are GPU time from timestamp queries (else wall time). */
+  readonly gpu: boolean;
+  readonly pixels: Pixels | null;
+}
+
 /** Angles folded into (-180, 180] so that a long session keeps short, exact URL values. */
 const wrapDegrees = (a: number): number => a - 360 * Math.ceil((a - 180) / 360);
 
@@ -34,9 +44,13 @@ export class TorusApp {
   private sizer: CanvasSizer | null = null;
   private readonly clock = new AnimationClock();
   private readonly listeners = new Set<(state: SceneState) => void>();
+  /** Told of every frame the animation loop draws: milliseconds, and whether they are GPU time. */
+  onFrame: ((milliseconds: number, gpu: boolean) => void) | null = null;
   private serial: Promise<unknown> = Promise.resolve();
   private scheduled = false;
   private submittedFrames = 0;
+  private floor: Promise<FloorRenderer> | null = null;
+  private solverBench: Promise<SolverBench> | null = null;
   readonly patterns = new PatternLibrary();
 
   constructor(
@@ -49,7 +63,7 @@ export class TorusApp {
   async start(): Promise<void> {
     const context = await requestGpu();
     const { device } = context;
-    const renderer = await TorusRenderer.create(device, context.canvasFormat);
+    const renderer = await TorusRenderer.create(device, context.canvasFormat, shaderVariant(this.state));
     const canvasContext = this.canvas.getContext('webgpu');
     if (!canvasContext) throw new GpuUnavailableError('The canvas could not provide a WebGPU context.');
     canvasContext.configure({
@@ -77,11 +91,11 @@ export class TorusApp {
     });
     this.sizer?.apply(this.state.size);
     await Promise.race([sized, new Promise((resolve) => setTimeout(resolve, 500))]);
-    await renderer.preparePipeline(this.state.solver);
+    await renderer.preparePipeline(shaderVariant(this.state));
     await this.showPattern(this.state.pattern);
     if (this.state.animate) this.clock.start();
     await this.frame();
-    this.requestRender();
+    if (this.state.animate) this.requestRender();
   }
 
   getState(): SceneState {
@@ -132,7 +146,9 @@ export class TorusApp {
     for (const listener of this.listeners) listener(next);
     const waits: Promise<unknown>[] = [];
     if (this.gpu) {
-      if (next.solver !== previous.solver) waits.push(this.gpu.renderer.preparePipeline(next.solver));
+      if (variantKey(shaderVariant(next)) !== variantKey(shaderVariant(previous))) {
+        waits.push(this.gpu.renderer.preparePipeline(shaderVariant(next)));
+      }
       if (next.pattern !== previous.pattern) waits.push(this.showPattern(next.pattern));
       if (next.size?.width !== previous.size?.width || next.size?.height !== previous.size?.height) {
         this.sizer?.apply(next.size);
@@ -144,15 +160,41 @@ export class TorusApp {
 
   /** Draws one frame now; resolves with its GPU milliseconds (wall time without timestamps). */
   frame(): Promise<number> {
-    return this.enqueue(async () => (await this.render(false)).milliseconds);
+    return this.enqueue(async () => {
+      await this.gpu?.renderer.preparePipeline(shaderVariant(this.state));
+      return (await this.render(false)).milliseconds;
+    });
   }
 
   /** Draws one frame and reads the canvas texture back. */
   pixels(): Promise<Pixels> {
     return this.enqueue(async () => {
+      await this.gpu?.renderer.preparePipeline(shaderVariant(this.state));
       const { pixels } = await this.render(true);
       if (!pixels) throw new Error('no pixels were read');
       return pixels;
+    });
+  }
+
+  /** Draws the benchmark floor (a constant-colour full-screen pass) now; its GPU milliseconds. */
+  floorFrame(): Promise<number> {
+    return this.enqueue(async () => {
+      const gpu = this.gpu;
+      if (!gpu) throw new Error('The renderer is not ready.');
+      this.floor ??= FloorRenderer.create(gpu.context.device, gpu.context.canvasFormat);
+      const floor = await this.floor;
+      return (await this.submit((encoder, target, timestamps) => floor.encode(encoder, target.createView(), timestamps), false, true)).milliseconds;
+    });
+  }
+
+  /** Intersects every pixel ray of the current camera at width×height with `solver`, alone. */
+  benchSolver(width: number, height: number, solver: Solver): Promise<SolverBenchResult> {
+    return this.enqueue(async () => {
+      const gpu = this.gpu;
+      if (!gpu) throw new Error('The renderer is not ready.');
+      this.solverBench ??= SolverBench.create(gpu.context.device, gpu.context.timestamps);
+      const values = frameValues(this.state, this.clock.seconds(), width, height);
+      return (await this.solverBench).run(values, solver, shaderVariant(this.state).factoredField);
     });
   }
 
@@ -213,21 +255,44 @@ export class TorusApp {
     this.scheduled = true;
     requestAnimationFrame(() => {
       this.scheduled = false;
-      void this.render(false).catch((error: unknown) => console.error(error));
+      // A frame whose pipeline is still being built is skipped; set() asks again once it is ready.
+      if (this.gpu?.renderer.isReady(shaderVariant(this.state))) {
+        this.render(false, false)
+          .then((frame) => this.onFrame?.(frame.milliseconds, frame.gpu))
+          .catch((error: unknown) => console.error(error));
+      }
       if (this.state.animate) this.requestRender();
     });
   }
 
-  private async render(readPixels: boolean): Promise<{ milliseconds: number; pixels: Pixels | null }> {
+  /** `timedAlways`: a frame asked for through the API, whose time is its result. */
+  private render(readPixels: boolean, timedAlways = true): Promise<FrameResult> {
+    const texture = this.texture;
+    if (!this.gpu || !texture) return Promise.reject(new Error('The renderer is not ready.'));
+    const plan = framePlan(this.state, this.clock.seconds(), this.canvas.width, this.canvas.height);
+    const { renderer } = this.gpu;
+    return this.submit(
+      (encoder, target, timestamps) => renderer.encode(encoder, target.createView(), plan, texture, timestamps),
+      readPixels,
+      timedAlways,
+    );
+  }
+
+  /** Encodes one pass into the canvas texture, submits it and waits for the GPU. */
+  private async submit(
+    encodePass: (encoder: GPUCommandEncoder, target: GPUTexture, timestamps: GPURenderPassTimestampWrites | undefined) => void,
+    readPixels: boolean,
+    timedAlways: boolean,
+  ): Promise<FrameResult> {
     const gpu = this.gpu;
-    if (!gpu || !this.texture) throw new Error('The renderer is not ready.');
+    if (!gpu) throw new Error('The renderer is not ready.');
     const { device } = gpu.context;
-    const values = frameValues(this.state, this.clock.seconds(), this.canvas.width, this.canvas.height);
     const target = gpu.canvasContext.getCurrentTexture();
     const encoder = device.createCommandEncoder({ label: 'TorusApp.frame' });
-    const timestamps = gpu.timer?.passTimestamps();
-    gpu.renderer.encode(encoder, target.createView(), values, this.texture, this.state.solver, timestamps);
-    const timed = gpu.timer?.resolve(encoder) ?? false;
+    // Frames of the animation loop are timed only for the frame-time display.
+    const timestamps = timedAlways || this.state.stats ? gpu.timer?.passTimestamps() : undefined;
+    encodePass(encoder, target, timestamps);
+    const timed = timestamps ? (gpu.timer?.resolve(encoder) ?? false) : false;
     if (readPixels) gpu.readback.copy(encoder, target);
     const submittedAt = performance.now();
     device.queue.submit([encoder.finish()]);
@@ -236,6 +301,6 @@ export class TorusApp {
     await device.queue.onSubmittedWorkDone();
     const wall = performance.now() - submittedAt;
     const gpuMs = timed && gpu.timer ? await gpu.timer.read() : null;
-    return { milliseconds: gpuMs ?? wall, pixels: pixels ? await pixels : null };
+    return { milliseconds: gpuMs ?? wall, gpu: gpuMs !== null, pixels: pixels ? await pixels : null };
   }
 }

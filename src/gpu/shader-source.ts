@@ -4,9 +4,11 @@
 import bindings from '../../shaders/bindings.wgsl?raw';
 import cameraRay from '../../shaders/camera-ray.wgsl?raw';
 import classicTorus from '../../shaders/classic-torus.wgsl?raw';
+import constantColour from '../../shaders/constant-colour.wgsl?raw';
 import fullscreen from '../../shaders/fullscreen.wgsl?raw';
 import render from '../../shaders/render.wgsl?raw';
 import shading from '../../shaders/shading.wgsl?raw';
+import solverBench from '../../shaders/solver-bench.wgsl?raw';
 import torusIntersect from '../../shaders/torus-intersect.wgsl?raw';
 import torusSurface from '../../shaders/torus-surface.wgsl?raw';
 
@@ -38,6 +40,18 @@ export const RENDER_SHADER_PARTS: readonly ShaderPart[] = [
   part('shading.wgsl', shading),
   part('render.wgsl', render),
 ];
+
+/** The solver benchmark: intersections alone, in a compute pass. */
+export const SOLVER_BENCH_SHADER_PARTS: readonly ShaderPart[] = [
+  part('bindings.wgsl', bindings),
+  part('camera-ray.wgsl', cameraRay),
+  part('torus-intersect.wgsl', torusIntersect),
+  part('classic-torus.wgsl', classicTorus),
+  part('solver-bench.wgsl', solverBench),
+];
+
+/** The benchmark floor: a full-screen triangle of one colour. */
+export const FLOOR_SHADER_PARTS: readonly ShaderPart[] = [part('fullscreen.wgsl', fullscreen), part('constant-colour.wgsl', constantColour)];
 
 export function assembleShader(parts: readonly ShaderPart[]): AssembledShader {
   const starts: { file: string; first: number; count: number }[] = [];

@@ -2,8 +2,9 @@
 // pipelines, uniform buffer, sampler and bind-group layout once; a frame writes the uniforms and
 // encodes one render pass.
 
-import { FRAME_SIZE, writeFrameUniforms, type FrameValues } from '../scene/frame-uniforms';
-import type { Solver } from '../scene/state';
+import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
+import type { FramePlan } from '../scene/frame-values';
+import { overrideConstants, variantKey, type ShaderVariant } from '../scene/shader-variant';
 import { RENDER_SHADER_PARTS, assembleShader, compileShader } from './shader-source';
 
 export class TorusRenderer {
@@ -11,8 +12,9 @@ export class TorusRenderer {
   private readonly uniformData = new ArrayBuffer(FRAME_SIZE);
   private readonly sampler: GPUSampler;
   private readonly layout: GPUBindGroupLayout;
-  private readonly pipelines = new Map<Solver, Promise<GPURenderPipeline>>();
-  private readonly ready = new Map<Solver, GPURenderPipeline>();
+  private readonly pipelineLayout: GPUPipelineLayout;
+  private readonly pipelines = new Map<string, Promise<GPURenderPipeline>>();
+  private readonly ready = new Map<string, GPURenderPipeline>();
   private readonly bindGroups = new WeakMap<GPUTexture, GPUBindGroup>();
 
   private constructor(
@@ -41,40 +43,47 @@ export class TorusRenderer {
         { binding: 2, visibility: GPUShaderStage.FRAGMENT, sampler: { type: 'filtering' } },
       ],
     });
+    this.pipelineLayout = device.createPipelineLayout({ label: 'TorusRenderer.pipelineLayout', bindGroupLayouts: [this.layout] });
   }
 
-  /** Compiles the shader and the default pipeline; throws ShaderCompileError with file and line. */
-  static async create(device: GPUDevice, format: GPUTextureFormat): Promise<TorusRenderer> {
+  /** Compiles the shader and the pipeline of `first`; throws ShaderCompileError with file and line. */
+  static async create(device: GPUDevice, format: GPUTextureFormat, first: ShaderVariant): Promise<TorusRenderer> {
     const module = await compileShader(device, 'TorusRenderer.shader', assembleShader(RENDER_SHADER_PARTS));
     const renderer = new TorusRenderer(device, format, module);
-    await renderer.preparePipeline('robust');
+    await renderer.preparePipeline(first);
     return renderer;
   }
 
-  /** Builds the pipeline for `solver` once; frames can use it when this resolves. */
-  preparePipeline(solver: Solver): Promise<GPURenderPipeline> {
-    let pending = this.pipelines.get(solver);
+  /** Builds the pipeline of `variant` once; frames can use it when this resolves. */
+  preparePipeline(variant: ShaderVariant): Promise<GPURenderPipeline> {
+    const key = variantKey(variant);
+    let pending = this.pipelines.get(key);
     if (!pending) {
       pending = this.device
         .createRenderPipelineAsync({
-          label: `TorusRenderer.pipeline(${solver})`,
-          layout: this.device.createPipelineLayout({ label: 'TorusRenderer.pipelineLayout', bindGroupLayouts: [this.layout] }),
+          label: `TorusRenderer.pipeline(${key})`,
+          layout: this.pipelineLayout,
           vertex: { module: this.module, entryPoint: 'fullscreenVertex' },
           fragment: {
             module: this.module,
             entryPoint: 'fragmentMain',
             targets: [{ format: this.format }],
-            constants: { CLASSIC_SOLVER: solver === 'classic' ? 1 : 0 },
+            constants: overrideConstants(variant),
           },
           primitive: { topology: 'triangle-list' },
         })
         .then((pipeline) => {
-          this.ready.set(solver, pipeline);
+          this.ready.set(key, pipeline);
           return pipeline;
         });
-      this.pipelines.set(solver, pending);
+      pending.catch(() => this.pipelines.delete(key));
+      this.pipelines.set(key, pending);
     }
     return pending;
+  }
+
+  isReady(variant: ShaderVariant): boolean {
+    return this.ready.has(variantKey(variant));
   }
 
   /** Created when a texture is first shown, then reused. */
@@ -100,26 +109,31 @@ export class TorusRenderer {
     this.bindGroup(texture);
   }
 
+  /** The pass of `plan`: cleared to the miss colour, rays traced only inside `plan.rect`. */
   encode(
     encoder: GPUCommandEncoder,
     target: GPUTextureView,
-    values: FrameValues,
+    plan: FramePlan,
     texture: GPUTexture,
-    solver: Solver,
     timestampWrites?: GPURenderPassTimestampWrites,
   ): void {
-    const pipeline = this.ready.get(solver) ?? this.ready.get('robust');
-    if (!pipeline) throw new Error('TorusRenderer: no pipeline is ready');
-    writeFrameUniforms(this.uniformData, values);
+    const pipeline = this.ready.get(variantKey(plan.variant));
+    if (!pipeline) throw new Error(`TorusRenderer: the pipeline ${variantKey(plan.variant)} is not ready`);
+    writeFrameUniforms(this.uniformData, plan.values);
     this.device.queue.writeBuffer(this.uniformBuffer, 0, this.uniformData);
+    const [r, g, b, a] = plan.clear;
     const pass = encoder.beginRenderPass({
       label: 'TorusRenderer.pass',
-      colorAttachments: [{ view: target, loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
+      colorAttachments: [{ view: target, loadOp: 'clear', storeOp: 'store', clearValue: { r, g, b, a } }],
       ...(timestampWrites ? { timestampWrites } : {}),
     });
-    pass.setPipeline(pipeline);
-    pass.setBindGroup(0, this.bindGroup(texture));
-    pass.draw(3);
+    const { x, y, width, height } = plan.rect;
+    if (width > 0 && height > 0) {
+      pass.setPipeline(pipeline);
+      pass.setBindGroup(0, this.bindGroup(texture));
+      pass.setScissorRect(x, y, width, height);
+      pass.draw(3);
+    }
     pass.end();
   }
 }

@@ -1,15 +1,20 @@
-// Root search on one piece [a, b] of a function whose second derivative keeps one sign sigma
-// there. Newton's method started from the end where F·F'' > 0 moves monotonically towards the
-// nearest root and never past it (Fourier's condition), so no bracketing fallback is needed.
-// A caller may also supply a "safe step": a distance that cannot cross a root (for the torus,
-// the signed distance to the surface); each step is the longer of the two.
-// CPU twin of rootInPiece in shaders/torus-intersect.wgsl.
+// First root of F on a run of pieces [a, e0], [e0, e1], …, each with one sign sigma of F''. In a
+// piece, Newton's method started from the end where F·F'' > 0 moves monotonically towards the
+// root and never past it (Fourier's condition), so no bracketing fallback is needed; pieces are
+// searched left to right. Every step is at least the caller's "safe step", a distance that cannot
+// cross a root (for the torus, the signed distance to the surface).
+// CPU twin of the search in shaders/torus-intersect.wgsl, statement for statement.
 
 import type { Arithmetic } from './arithmetic';
 
+export interface Sample {
+  readonly value: number;
+  readonly safeStep: number;
+}
+
 export interface PieceFunction {
   /** F(t) and a step length that cannot cross a root of F (0 if none is known). */
-  sample(t: number): { value: number; safeStep: number };
+  sample(t: number): Sample;
   /** F'(t). */
   slope(t: number): number;
 }
@@ -17,75 +22,63 @@ export interface PieceFunction {
 export interface RootSearch {
   readonly found: boolean;
   readonly t: number;
-  readonly iterations: number;
+  /** Newton steps taken over all pieces. */
+  readonly steps: number;
 }
 
 export interface SearchLimits {
-  readonly maxIterations: number;
-  /** Steps at or below this are converged. */
+  /** Newton steps allowed in each piece. */
+  readonly maxSteps: number;
+  /** Steps at or below this, at point t, are converged. */
   tolerance(t: number): number;
-  /** When iterations run out approaching a near-tangent lobe: accept the point as a root? */
-  acceptUnconverged(sample: { value: number; safeStep: number }): boolean;
+  /** Out of steps while marching forward into a near-tangent lobe: is this a root? */
+  acceptUnconverged(sample: Sample): boolean;
 }
 
-type Sample = { value: number; safeStep: number };
+export interface PieceRun {
+  /** Right ends of the pieces, ascending; the last is the end of the search. */
+  readonly ends: readonly number[];
+  /** Sign of F'' in each piece. */
+  readonly sigmas: readonly number[];
+  /** F ≥ 0 holds at the last end by construction: a negative value there is rounding. */
+  readonly clampLastEnd: boolean;
+}
 
-/**
- * Newton from a, moving right; sign(F(a)) == sigma. Finds the first root before F turns back. An
- * iterate can pass b only if there is no root before b, or, by rounding, when the root is b itself.
- */
-export function rootFromStart(
-  fn: PieceFunction,
-  A: Arithmetic,
-  a: number,
-  b: number,
-  fa: Sample,
-  fb: Sample,
-  sigma: number,
-  limits: SearchLimits,
-): RootSearch {
-  let x = a;
-  let f = fa;
-  for (let i = 0; i < limits.maxIterations; i++) {
-    const slope = fn.slope(x);
-    if (slope * sigma >= 0) return { found: false, t: x, iterations: i };
-    const step = Math.max(A.div(-f.value, slope), Math.abs(f.safeStep));
-    x = A.add(x, step);
-    if (x >= b) return { found: fb.value * sigma <= 0, t: b, iterations: i + 1 };
-    f = fn.sample(x);
-    if (step <= limits.tolerance(x) || f.value * sigma <= 0) return { found: true, t: x, iterations: i + 1 };
+/** Searches from `a` (where F = fa) through the pieces of `run`. */
+export function firstRoot(fn: PieceFunction, A: Arithmetic, a0: number, fa0: Sample, run: PieceRun, limits: SearchLimits): RootSearch {
+  const hi = run.ends[run.ends.length - 1] ?? a0;
+  let a = a0;
+  let fa = fa0;
+  let steps = 0;
+  for (let piece = 0; piece < run.ends.length; piece++) {
+    const b = run.ends[piece] ?? hi;
+    if (!(b > a)) continue;
+    const rawEnd = fn.sample(b);
+    const fb = b === hi && run.clampLastEnd ? { ...rawEnd, value: Math.max(rawEnd.value, 0) } : rawEnd;
+    const sigma = run.sigmas[piece] ?? 1;
+    if (fa.value === 0) return { found: true, t: a, steps };
+    // March from a while F heads towards zero there; else from b if F crosses zero here at all.
+    const dir = fa.value * sigma > 0 ? 1 : fb.value * sigma >= 0 ? -1 : 0;
+    let x = dir > 0 ? a : b;
+    let f = dir > 0 ? fa : fb;
+    for (let i = 0; i < limits.maxSteps && dir !== 0; i++) {
+      const slope = fn.slope(x);
+      if (dir > 0 && slope * sigma >= 0) break;
+      const newton = -dir * f.value * slope > 0 ? A.div(-dir * f.value, slope) : 0;
+      const step = Math.max(newton, Math.abs(f.safeStep));
+      x = A.add(x, dir * step);
+      steps++;
+      if (dir > 0 && x >= b) {
+        if (fb.value * sigma <= 0) return { found: true, t: b, steps };
+        break;
+      }
+      if (dir < 0) x = Math.max(x, a);
+      f = fn.sample(x);
+      if (step <= limits.tolerance(x) || f.value * sigma <= 0 || (dir < 0 && x <= a)) return { found: true, t: x, steps };
+      if (i === limits.maxSteps - 1) return { found: dir < 0 || limits.acceptUnconverged(f), t: x, steps };
+    }
+    a = b;
+    fa = fb;
   }
-  return { found: limits.acceptUnconverged(f), t: x, iterations: limits.maxIterations };
-}
-
-/** Newton from b, moving left; the piece holds exactly one root (sign(F(a)) = -sigma = -sign(F(b))). */
-export function rootFromEnd(fn: PieceFunction, A: Arithmetic, a: number, b: number, fb: Sample, sigma: number, limits: SearchLimits): RootSearch {
-  let x = b;
-  let f = fb;
-  for (let i = 0; i < limits.maxIterations; i++) {
-    const slope = fn.slope(x);
-    const newton = f.value * slope > 0 ? A.div(f.value, slope) : 0;
-    const step = Math.max(newton, Math.abs(f.safeStep));
-    x = Math.max(A.sub(x, step), a);
-    f = fn.sample(x);
-    if (step <= limits.tolerance(x) || f.value * sigma <= 0 || x <= a) return { found: true, t: x, iterations: i + 1 };
-  }
-  return { found: true, t: x, iterations: limits.maxIterations };
-}
-
-/** First root in [a, b] given the end samples, as the shader searches a piece. */
-export function firstRootInPiece(
-  fn: PieceFunction,
-  A: Arithmetic,
-  a: number,
-  b: number,
-  fa: Sample,
-  fb: Sample,
-  sigma: number,
-  limits: SearchLimits,
-): RootSearch {
-  if (fa.value === 0) return { found: true, t: a, iterations: 0 };
-  if (fa.value * sigma > 0) return rootFromStart(fn, A, a, b, fa, fb, sigma, limits);
-  if (fb.value * sigma < 0) return { found: false, t: b, iterations: 0 };
-  return rootFromEnd(fn, A, a, b, fb, sigma, limits);
+  return { found: false, t: a, steps };
 }

@@ -4,7 +4,7 @@
 // that core on the hard quartics of the literature, in double and in float32 emulation.
 
 import type { Arithmetic } from './arithmetic';
-import { rootFromEnd, rootFromStart, type PieceFunction, type SearchLimits } from './monotone-newton';
+import { firstRoot, type PieceFunction, type SearchLimits } from './monotone-newton';
 
 export type MonicQuartic = readonly [number, number, number, number];
 
@@ -46,14 +46,14 @@ export function quarticRoots(q: MonicQuartic, A: Arithmetic, maxIterations = 500
     },
   };
   const epsilon = A.bits === 32 ? 2 ** -23 : 2 ** -52;
-  const limits: SearchLimits = {
-    maxIterations,
-    // Converged at a few ulps of the root (or of the smallest normal number, near zero).
-    tolerance: (x) => 4 * epsilon * Math.abs(x) + (A.bits === 32 ? 1e-37 : 1e-300),
-    acceptUnconverged: () => true,
-  };
   const bound = A.round(rootBound(q) * 1.0625);
   if (!Number.isFinite(bound)) return [];
+  const limits: SearchLimits = {
+    maxSteps: maxIterations,
+    // Converged at a few ulps of the root (or of the smallest normal number, near zero).
+    tolerance: (t) => 4 * epsilon * Math.abs(t) + (A.bits === 32 ? 1e-37 : 1e-300),
+    acceptUnconverged: () => true,
+  };
   // F'' = 12x² + 6a3x + 2a2 = 0  ⇔  x² + (a3/2)x + a2/6 = 0
   const inflections = quadraticRoots(A.div(a3, 2), A.div(a2, 6), A).filter((x) => x > -bound && x < bound);
   const cuts = [-bound, ...inflections, bound];
@@ -64,16 +64,14 @@ export function quarticRoots(q: MonicQuartic, A: Arithmetic, maxIterations = 500
     if (!(b > a)) continue;
     const mid = A.mul(0.5, A.add(a, b));
     const sigma = A.add(A.mul(A.add(A.mul(12, mid), A.mul(6, a3)), mid), A.mul(2, a2)) >= 0 ? 1 : -1;
-    const fa = fn.sample(a);
-    const fb = fn.sample(b);
-    if (fa.value === 0) {
-      roots.push(a);
-    } else if (fa.value * sigma > 0) {
-      const first = rootFromStart(fn, A, a, b, fa, fb, sigma, limits);
-      if (first.found) roots.push(first.t);
-      if (first.found && first.t < b && fb.value * sigma > 0) roots.push(rootFromEnd(fn, A, first.t, b, fb, sigma, limits).t);
-    } else if (fb.value * sigma >= 0) {
-      roots.push(rootFromEnd(fn, A, a, b, fb, sigma, limits).t);
+    const run = { ends: [b], sigmas: [sigma], clampLastEnd: false };
+    // The first root of the piece, then (if F comes back to the sigma side) the last one.
+    const first = firstRoot(fn, A, a, fn.sample(a), run, limits);
+    if (!first.found) continue;
+    roots.push(first.t);
+    if (first.t < b && fn.sample(b).value * sigma > 0) {
+      const second = firstRoot(fn, A, first.t, { value: -sigma, safeStep: 0 }, run, limits);
+      if (second.found && second.t > first.t) roots.push(second.t);
     }
   }
   return roots;

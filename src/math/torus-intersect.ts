@@ -6,9 +6,10 @@
 // convexity, searched left to right by monotone Newton steps (monotone-newton.ts).
 
 import { FLOAT32, type Arithmetic } from './arithmetic';
-import { firstRootInPiece, type PieceFunction, type SearchLimits } from './monotone-newton';
+import { firstRoot, type PieceFunction, type SearchLimits } from './monotone-newton';
 import type { Vec3 } from './vec3';
 
+/** Newton steps allowed in each piece of the search. */
 export const ROOT_ITERATIONS = 24;
 
 export interface TraceRay {
@@ -90,63 +91,62 @@ export function slabInterval(y0: number, dy: number, rho: number, w: number, A: 
   return [Math.min(t0, t1), Math.max(t0, t1)];
 }
 
+/**
+ * Below this r/R the search evaluates F in its factored form from the point; above it, as the
+ * depressed quartic in t, whose float32 rounding (about 1e-6) stays far below the smallest value
+ * F takes on a ray that misses the tube by 0.1 % of r (about 8e-3·(r/R)²).
+ */
+export const FACTORED_FIELD_BELOW = 0.05;
+
 /** Smallest t > ray.tMin on the torus; twin of intersectTorus. */
-export function intersectTorus(ray: TraceRay, rho: number, A: Arithmetic = FLOAT32, maxIterations = ROOT_ITERATIONS): TorusHit {
+export function intersectTorus(
+  ray: TraceRay,
+  rho: number,
+  A: Arithmetic = FLOAT32,
+  maxSteps = ROOT_ITERATIONS,
+  factored = rho < FACTORED_FIELD_BELOW,
+): TorusHit {
   const { origin, dir } = ray;
   const outer = A.add(1, rho);
   const m = dot3(A, origin, origin);
   const chordSquared = A.sub(A.mul(outer, outer), m);
-  if (chordSquared <= 0) return MISS;
-  const w = A.sqrt(chordSquared);
+  const w = A.sqrt(Math.max(chordSquared, 0));
   const slab = slabInterval(origin[1], dir[1], rho, w, A);
   const lo = Math.max(Math.max(-w, ray.tMin), slab[0]);
   const hi = Math.min(w, slab[1]);
-  if (lo >= hi) return MISS;
+  if (!(chordSquared > 0 && lo < hi)) return MISS;
 
   const k = A.sub(A.add(m, 1), A.mul(rho, rho));
   const alpha = A.add(A.mul(dir[0], dir[0]), A.mul(dir[2], dir[2]));
   const beta = A.add(A.mul(origin[0], dir[0]), A.mul(origin[2], dir[2]));
   const coefficientA = A.sub(A.mul(2, k), A.mul(4, alpha));
   const coefficientB = A.mul(-8, beta);
-  let cut0 = hi;
-  let cut1 = hi;
-  if (coefficientA < 0) {
-    const inflection = A.sqrt(A.div(-coefficientA, 6));
-    cut0 = Math.min(Math.max(-inflection, lo), hi);
-    cut1 = Math.min(Math.max(inflection, lo), hi);
-  }
+  const coefficientC = A.sub(A.mul(k, k), A.mul(4, A.add(A.mul(origin[0], origin[0]), A.mul(origin[2], origin[2]))));
+  const inflection = A.sqrt(Math.max(A.div(-coefficientA, 6), 0));
+  const cut0 = coefficientA < 0 ? Math.min(Math.max(-inflection, lo), hi) : hi;
+  const cut1 = coefficientA < 0 ? Math.min(Math.max(inflection, lo), hi) : hi;
 
   const fn: PieceFunction = {
     sample(t) {
+      if (!factored) {
+        const t2 = A.mul(t, t);
+        return { value: A.add(A.add(A.mul(A.add(t2, coefficientA), t2), A.mul(coefficientB, t)), coefficientC), safeStep: 0 };
+      }
       const [value, safeStep] = torusField(axpy(A, t, dir, origin), rho, A);
       return { value, safeStep };
     },
     slope: (t) => A.add(A.mul(A.add(A.mul(A.mul(4, t), t), A.mul(2, coefficientA)), t), coefficientB),
   };
   const limits: SearchLimits = {
-    maxIterations,
+    maxSteps,
     tolerance: () => A.add(A.mul(1e-4, rho), 5e-7),
     acceptUnconverged: (f) => Math.abs(f.safeStep) <= A.mul(1e-3, rho),
   };
-
   // Where the bounds cut the ray, F ≥ 0: a negative F there is rounding next to a root.
-  const atBound = (f: { value: number; safeStep: number }) => ({ ...f, value: Math.max(f.value, 0) });
-  let iterations = 0;
-  let a = lo;
-  let fa = lo > ray.tMin ? atBound(fn.sample(a)) : fn.sample(a);
-  const ends = [cut0, cut1, hi];
-  for (let piece = 0; piece < 3; piece++) {
-    const b = ends[piece] ?? hi;
-    if (b > a) {
-      const fb = b === hi ? atBound(fn.sample(b)) : fn.sample(b);
-      const search = firstRootInPiece(fn, A, a, b, fa, fb, piece === 1 ? -1 : 1, limits);
-      iterations += search.iterations;
-      if (search.found) return { found: true, t: search.t, iterations };
-      a = b;
-      fa = fb;
-    }
-  }
-  return { ...MISS, iterations };
+  const start = fn.sample(lo);
+  const fa = lo > ray.tMin ? { ...start, value: Math.max(start.value, 0) } : start;
+  const search = firstRoot(fn, A, lo, fa, { ends: [cut0, cut1, hi], sigmas: [1, -1, 1], clampLastEnd: true }, limits);
+  return { found: search.found, t: search.t, iterations: search.steps };
 }
 
 /** Outward unit normal at p (twin of torusNormal). */

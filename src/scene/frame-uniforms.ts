@@ -4,7 +4,7 @@
 import type { Mat3 } from '../math/rotation';
 import type { Vec3 } from '../math/vec3';
 
-type FieldType = 'f32' | 'u32' | 'vec2f' | 'vec3f' | 'mat3x3f';
+type FieldType = 'f32' | 'vec2f' | 'vec3f' | 'mat3x3f';
 
 export const FRAME_FIELDS = {
   cameraRight: { offset: 0, type: 'vec3f' },
@@ -18,21 +18,19 @@ export const FRAME_FIELDS = {
   eyeInObject: { offset: 64, type: 'vec3f' },
   ambient: { offset: 76, type: 'f32' },
   lightInObject: { offset: 80, type: 'vec3f' },
-  view: { offset: 92, type: 'u32' },
+  shininess: { offset: 92, type: 'f32' },
   albedo: { offset: 96, type: 'vec3f' },
-  flags: { offset: 108, type: 'u32' },
   worldFromObject: { offset: 112, type: 'mat3x3f' },
   textureRepeat: { offset: 160, type: 'vec2f' },
   viewportSize: { offset: 168, type: 'vec2f' },
   background: { offset: 176, type: 'vec3f' },
-  shininess: { offset: 188, type: 'f32' },
 } as const satisfies Record<string, { offset: number; type: FieldType }>;
 
 export const FRAME_SIZE = 192;
 
 export type FrameFieldName = keyof typeof FRAME_FIELDS;
 
-type ValueOf<T extends FieldType> = T extends 'f32' | 'u32'
+type ValueOf<T extends FieldType> = T extends 'f32'
   ? number
   : T extends 'vec2f'
     ? readonly [number, number]
@@ -45,15 +43,11 @@ export type FrameValues = { readonly [K in FrameFieldName]: ValueOf<(typeof FRAM
 /** Writes `values` into `target` (FRAME_SIZE bytes). Matrices go in as WGSL columns. */
 export function writeFrameUniforms(target: ArrayBuffer, values: FrameValues): void {
   const floats = new Float32Array(target);
-  const uints = new Uint32Array(target);
   for (const name of Object.keys(FRAME_FIELDS) as FrameFieldName[]) {
     const { offset, type } = FRAME_FIELDS[name];
     const at = offset / 4;
     const value = values[name];
     switch (type) {
-      case 'u32':
-        uints[at] = value as number;
-        break;
       case 'f32':
         floats[at] = value as number;
         break;

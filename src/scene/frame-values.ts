@@ -6,10 +6,10 @@ import type { Vec3 } from '../math/vec3';
 import { cameraBasis, fittedEye, traceFrame } from './camera';
 import type { FrameValues } from './frame-uniforms';
 import { ALBEDO, AMBIENT, BACKGROUND, textureRepeat } from './look';
-import { DEFAULT_VIEW_DIRECTION, VIEWS, poseAt, type SceneState } from './state';
-
-/** Bit flags of `Frame.flags`, spelled as FLAG_* in shaders/bindings.wgsl. */
-export const FLAGS = { texture: 1 } as const;
+import { encodeSrgbColour } from './colour';
+import { torusScreenRect, type PixelRect } from './screen-bound';
+import { shaderVariant, type ShaderVariant } from './shader-variant';
+import { DEFAULT_VIEW_DIRECTION, poseAt, type SceneState } from './state';
 
 /** The camera position: the state's, or the fitted default view for this aspect. */
 export function resolveEye(state: SceneState, aspect: number): Vec3 {
@@ -24,6 +24,45 @@ export function lightDirection(azimuth: number, elevation: number): Vec3 {
   const az = (azimuth * Math.PI) / 180;
   const el = (elevation * Math.PI) / 180;
   return [Math.cos(el) * Math.sin(az), Math.sin(el), Math.cos(el) * Math.cos(az)];
+}
+
+/** One frame of the torus pass: its uniforms, shader variant, traced rectangle and clear colour. */
+export interface FramePlan {
+  readonly values: FrameValues;
+  readonly variant: ShaderVariant;
+  /** Pixels that can show the torus; the rest are cleared to `clear`. */
+  readonly rect: PixelRect;
+  /** What a miss writes in this view (RGBA, as stored). */
+  readonly clear: readonly [number, number, number, number];
+}
+
+export function framePlan(state: SceneState, seconds: number, width: number, height: number): FramePlan {
+  const values = frameValues(state, seconds, width, height);
+  const eye = resolveEye(state, width / height);
+  // The baseline is traced as published, over the whole frame, so that its misses count too.
+  const rect = state.solver === 'classic' ? { x: 0, y: 0, width, height } : torusScreenRect(
+    cameraBasis(eye, state.target),
+    eye,
+    values.worldFromObject,
+    state.majorRadius,
+    state.minorRadius,
+    state.fov,
+    width,
+    height,
+  );
+  return { values, variant: shaderVariant(state), rect, clear: missColour(state) };
+}
+
+/** The stored colour of a pixel whose ray misses, per view (see the scene contract). */
+export function missColour(state: SceneState): [number, number, number, number] {
+  switch (state.view) {
+    case 'shaded':
+      return [...encodeSrgbColour(BACKGROUND), 1];
+    case 'uv':
+      return [0, 0, 1, 1];
+    default:
+      return [0, 0, 0, 1];
+  }
 }
 
 export function frameValues(state: SceneState, seconds: number, width: number, height: number): FrameValues {
@@ -46,13 +85,11 @@ export function frameValues(state: SceneState, seconds: number, width: number, h
     eyeInObject: trace.eyeInObject,
     ambient: AMBIENT,
     lightInObject,
-    view: VIEWS.indexOf(state.view),
+    shininess: 0,
     albedo: ALBEDO,
-    flags: state.texture ? FLAGS.texture : 0,
     worldFromObject: pose3,
     textureRepeat: textureRepeat(state.majorRadius, state.minorRadius),
     viewportSize: [width, height],
-    background: BACKGROUND,
-    shininess: 0,
+    background: encodeSrgbColour(BACKGROUND),
   };
 }

@@ -137,6 +137,7 @@ const PARAMS = {
   tiltSpeed: spec({ key: 'tiltSpeed', parse: numberIn(-3600, 3600), format: formatNumber }),
   lightSpeed: spec({ key: 'lightSpeed', parse: numberIn(-3600, 3600), format: formatNumber }),
   solver: spec({ key: 'solver', parse: parseChoice(SOLVERS), format: formatText }),
+  stats: spec({ key: 'stats', parse: parseSwitch, format: formatSwitch }),
 } as const;
 
 export type ParamName = keyof typeof PARAMS;

@@ -47,6 +47,8 @@ export interface SceneState {
   readonly lightSpeed: number;
   /** Diagnostic: the intersection routine (`classic` is the closed-form baseline). */
   readonly solver: Solver;
+  /** Show the frame-time display. */
+  readonly stats: boolean;
 }
 
 export const DEFAULT_MINOR_RATIO = 0.4;
@@ -75,6 +77,7 @@ export const DEFAULT_STATE: SceneState = {
   tiltSpeed: 0,
   lightSpeed: 0,
   solver: 'robust',
+  stats: true,
 };
 
 /** Direction the default camera looks from, relative to the target. */

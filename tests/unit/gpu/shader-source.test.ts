@@ -3,7 +3,9 @@
 
 import { readdirSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { RENDER_SHADER_PARTS, assembleShader, describeCompilation } from '../../../src/gpu/shader-source';
+import { FLOOR_SHADER_PARTS, RENDER_SHADER_PARTS, SOLVER_BENCH_SHADER_PARTS, assembleShader, describeCompilation } from '../../../src/gpu/shader-source';
+
+const PROGRAMS = [RENDER_SHADER_PARTS, FLOOR_SHADER_PARTS, SOLVER_BENCH_SHADER_PARTS];
 
 describe('assembleShader', () => {
   const shader = assembleShader([
@@ -27,13 +29,14 @@ describe('assembleShader', () => {
     expect(describeCompilation(shader, [message])).toEqual(['shaders/b.wgsl:2:7: error: unresolved identifier']);
   });
 
-  it('includes every file in shaders/ in the render shader', () => {
+  it('uses every file in shaders/ in a shader program', () => {
     const files = readdirSync(new URL('../../../shaders/', import.meta.url)).filter((f) => f.endsWith('.wgsl'));
-    expect(RENDER_SHADER_PARTS.map((p) => p.file).sort()).toEqual(files.map((f) => `shaders/${f}`).sort());
+    const used = new Set(PROGRAMS.flat().map((p) => p.file));
+    expect([...used].sort()).toEqual(files.map((f) => `shaders/${f}`).sort());
   });
 
   it('declares every binding in bindings.wgsl only', () => {
-    for (const part of RENDER_SHADER_PARTS) {
+    for (const part of PROGRAMS.flat()) {
       if (part.file === 'shaders/bindings.wgsl') continue;
       expect(part.code, part.file).not.toMatch(/@(group|binding)\(/);
     }

@@ -3,12 +3,14 @@
 
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { FLAGS } from '../../../src/scene/frame-values';
+import { overrideConstants } from '../../../src/scene/shader-variant';
 import { FRAME_FIELDS, FRAME_SIZE, writeFrameUniforms, type FrameValues } from '../../../src/scene/frame-uniforms';
 import { VIEWS } from '../../../src/scene/state';
 import { wgslConstants, wgslStructLayout } from '../../support/wgsl-struct';
 
 const bindings = readFileSync(new URL('../../../shaders/bindings.wgsl', import.meta.url), 'utf8');
+const render = readFileSync(new URL('../../../shaders/render.wgsl', import.meta.url), 'utf8');
+const intersect = readFileSync(new URL('../../../shaders/torus-intersect.wgsl', import.meta.url), 'utf8');
 
 describe('Frame uniform layout', () => {
   it('matches the WGSL struct field by field', () => {
@@ -25,7 +27,6 @@ describe('Frame uniform layout', () => {
         const base = k * 10;
         switch (type) {
           case 'f32':
-          case 'u32':
             return [name, base + 1];
           case 'vec2f':
             return [name, [base + 1, base + 2]];
@@ -39,8 +40,7 @@ describe('Frame uniform layout', () => {
     const buffer = new ArrayBuffer(FRAME_SIZE);
     writeFrameUniforms(buffer, values);
     const floats = new Float32Array(buffer);
-    const uints = new Uint32Array(buffer);
-    expect(uints[FRAME_FIELDS.view.offset / 4]).toBe(values.view);
+    expect(floats[FRAME_FIELDS.shininess.offset / 4]).toBe(values.shininess);
     expect(floats[FRAME_FIELDS.minorRadius.offset / 4]).toBe(values.minorRadius);
     expect(Array.from(floats.subarray(FRAME_FIELDS.cameraUp.offset / 4, FRAME_FIELDS.cameraUp.offset / 4 + 3))).toEqual([...values.cameraUp]);
     const m = FRAME_FIELDS.worldFromObject.offset / 4;
@@ -50,12 +50,13 @@ describe('Frame uniform layout', () => {
 
 describe('enumerations shared with WGSL', () => {
   it('VIEW_* constants follow the order of VIEWS', () => {
-    const constants = wgslConstants(bindings, 'VIEW_');
+    const constants = wgslConstants(render, 'VIEW_');
     expect([...constants.entries()]).toEqual(VIEWS.map((view, index) => [`VIEW_${view.toUpperCase()}`, index]));
   });
 
-  it('FLAG_* constants match FLAGS', () => {
-    const constants = wgslConstants(bindings, 'FLAG_');
-    expect([...constants.entries()]).toEqual(Object.entries(FLAGS).map(([flag, bit]) => [`FLAG_${flag.toUpperCase()}`, bit]));
+  it('sets exactly the override constants that the render shader declares', () => {
+    const declared = [...`${render}\n${intersect}`.matchAll(/^override\s+(\w+)\s*:/gm)].map((m) => m[1]).sort();
+    const variant = { solver: 'robust', view: 'shaded', textured: true, factoredField: false } as const;
+    expect(Object.keys(overrideConstants(variant)).sort()).toEqual(declared);
   });
 });

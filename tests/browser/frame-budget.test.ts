@@ -1,0 +1,139 @@
+// What frames cost the machine beyond their pixels: with nothing animating and nothing changing
+// the app submits no GPU work at all, and drawing frames creates no GPU objects. Both are counted
+// by wrapping the WebGPU prototypes before the page's script runs.
+
+import type { Page } from 'puppeteer-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { BrowserSession } from './support/browser-session';
+
+const CREATORS = [
+  'createBuffer',
+  'createTexture',
+  'createSampler',
+  'createBindGroup',
+  'createBindGroupLayout',
+  'createPipelineLayout',
+  'createShaderModule',
+  'createRenderPipeline',
+  'createRenderPipelineAsync',
+  'createComputePipeline',
+  'createComputePipelineAsync',
+  'createQuerySet',
+];
+
+/** Counts queue submissions and device object creations, by method name. */
+async function instrument(page: Page): Promise<void> {
+  await page.evaluateOnNewDocument((creators: string[]) => {
+    const counts: Record<string, number> = { submit: 0 };
+    (window as unknown as { gpuCounts: Record<string, number> }).gpuCounts = counts;
+    const submit = GPUQueue.prototype.submit;
+    GPUQueue.prototype.submit = function (this: GPUQueue, buffers: Iterable<GPUCommandBuffer>) {
+      counts.submit = (counts.submit ?? 0) + 1;
+      return submit.call(this, buffers);
+    };
+    const device = GPUDevice.prototype as unknown as Record<string, (...args: unknown[]) => unknown>;
+    for (const name of creators) {
+      const original = device[name];
+      if (typeof original !== 'function') continue;
+      device[name] = function (this: GPUDevice, ...args: unknown[]) {
+        counts[name] = (counts[name] ?? 0) + 1;
+        return original.apply(this, args);
+      };
+    }
+  }, CREATORS);
+}
+
+const counts = (page: Page) => page.evaluate(() => ({ ...(window as unknown as { gpuCounts: Record<string, number> }).gpuCounts }));
+const creations = (c: Record<string, number>) => Object.entries(c).filter(([name]) => name !== 'submit').reduce((n, [, v]) => n + v, 0);
+const sleep = (ms: number) => new Promise((done) => setTimeout(done, ms));
+
+let session: BrowserSession;
+beforeAll(async () => {
+  session = await BrowserSession.start();
+});
+afterAll(async () => session?.close());
+
+describe('render on demand', () => {
+  it('submits no GPU work over 2 s of idle with animate=0', async () => {
+    const app = await session.open('size=128x128&animate=0', { beforeNavigation: instrument });
+    await sleep(300);
+    const before = await counts(app.page);
+    await sleep(2000);
+    const after = await counts(app.page);
+    expect(before.submit, 'the first frame was submitted').toBeGreaterThan(0);
+    expect(after.submit - before.submit).toBe(0);
+    expect(app.problems).toEqual([]);
+    await app.page.close();
+  });
+
+  it('animates, then submits nothing once paused', async () => {
+    const app = await session.open('size=96x96', { beforeNavigation: instrument });
+    const start = await counts(app.page);
+    await sleep(700);
+    const running = await counts(app.page);
+    expect(running.submit - start.submit, 'frames while animating').toBeGreaterThan(3);
+    await app.page.evaluate(() => window.torusApp.set({ animate: '0' }));
+    await sleep(300);
+    const paused = await counts(app.page);
+    await sleep(2000);
+    expect((await counts(app.page)).submit - paused.submit).toBe(0);
+    expect(app.problems).toEqual([]);
+    await app.page.close();
+  });
+});
+
+describe('no per-frame allocation', () => {
+  it('creates no GPU object over 100 frames drawn through the API', async () => {
+    const app = await session.open('size=96x96&animate=0', { beforeNavigation: instrument });
+    await app.page.evaluate(() => window.torusApp.frame());
+    const before = await counts(app.page);
+    await app.page.evaluate(async () => {
+      for (let k = 0; k < 100; k++) await window.torusApp.frame();
+    });
+    const after = await counts(app.page);
+    expect(after.submit - before.submit).toBeGreaterThanOrEqual(100);
+    expect(creations(after) - creations(before), JSON.stringify({ before, after })).toBe(0);
+    await app.page.close();
+  });
+
+  it('creates no GPU object over 100 frames of the animation loop', async () => {
+    const app = await session.open('size=96x96', { beforeNavigation: instrument });
+    await sleep(300);
+    const before = await counts(app.page);
+    const frames = await app.page.evaluate(async () => {
+      const start = window.torusApp.debug.frameCount();
+      while (window.torusApp.debug.frameCount() - start < 100) await new Promise((r) => setTimeout(r, 20));
+      return window.torusApp.debug.frameCount() - start;
+    });
+    const after = await counts(app.page);
+    expect(frames).toBeGreaterThanOrEqual(100);
+    expect(creations(after) - creations(before), JSON.stringify({ before, after })).toBe(0);
+    expect(app.problems).toEqual([]);
+    await app.page.close();
+  });
+});
+
+describe('frame-time display', () => {
+  it('shows GPU milliseconds and frames per second while animating, beside the canvas', async () => {
+    const app = await session.open('size=96x96');
+    await app.page.waitForFunction(() => /\d fps/.test(document.querySelector('#frame-stats')?.textContent ?? ''), { timeout: 10_000 });
+    const text = await app.page.$eval('#frame-stats', (el) => el.textContent ?? '');
+    expect(text).toMatch(/^(GPU|frame) \d+\.\d ms · \d+ fps$/);
+    const overlaps = await app.page.evaluate(() => {
+      const a = document.querySelector('#frame-stats')!.getBoundingClientRect();
+      const b = document.querySelector('#view')!.getBoundingClientRect();
+      return a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+    });
+    expect(overlaps).toBe(false);
+    await app.page.evaluate(() => window.torusApp.set({ animate: '0' }));
+    await app.page.waitForFunction(() => /idle/.test(document.querySelector('#frame-stats')?.textContent ?? ''), { timeout: 10_000 });
+    expect(app.problems).toEqual([]);
+    await app.page.close();
+  });
+
+  it('is hidden with stats=0', async () => {
+    const app = await session.open('size=96x96&animate=0&stats=0');
+    expect(await app.page.$eval('#frame-stats', (el) => (el as HTMLElement).hidden)).toBe(true);
+    await app.page.close();
+  });
+});
