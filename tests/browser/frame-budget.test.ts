@@ -43,7 +43,9 @@ async function instrument(page: Page): Promise<void> {
   }, CREATORS);
 }
 
-const counts = (page: Page) => page.evaluate(() => ({ ...(window as unknown as { gpuCounts: Record<string, number> }).gpuCounts }));
+type Counts = Record<string, number> & { submit: number };
+const counts = (page: Page): Promise<Counts> =>
+  page.evaluate(() => ({ ...(window as unknown as { gpuCounts: Record<string, number> & { submit: number } }).gpuCounts }));
 const creations = (c: Record<string, number>) => Object.entries(c).filter(([name]) => name !== 'submit').reduce((n, [, v]) => n + v, 0);
 const sleep = (ms: number) => new Promise((done) => setTimeout(done, ms));
 
