@@ -7,10 +7,16 @@ import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
 import { parseQuery } from './scene/params';
 import { DEFAULT_STATE } from './scene/state';
-import { bindControls, fillPatternMenu } from './ui/controls';
+import { bindControls } from './ui/controls';
+import { bindExport, fillExportSizes } from './ui/export-controls';
 import { showFatalError } from './ui/fatal-error';
 import { FrameStats } from './ui/frame-stats';
+import { bindImageInput } from './ui/image-input';
 import { Notices } from './ui/notices';
+import { bindOrbitControls } from './ui/orbit-controls';
+import { buildSettingsPanel } from './ui/settings-panel';
+import { bindShortcuts, listShortcuts } from './ui/shortcuts';
+import { bindCopyLink, bindUrlSync } from './ui/url-sync';
 
 function element<T extends HTMLElement>(selector: string): T {
   const found = document.querySelector<T>(selector);
@@ -22,6 +28,7 @@ const canvas = element<HTMLCanvasElement>('#view');
 const loading = element<HTMLElement>('#loading');
 const fatalPanel = element<HTMLElement>('#fatal');
 const notices = new Notices(element<HTMLElement>('#notices'));
+const report = (error: unknown): void => notices.show(error instanceof Error ? error.message : String(error));
 
 const prefersStill = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 const defaults = { ...DEFAULT_STATE, animate: !prefersStill };
@@ -32,6 +39,7 @@ const app = new TorusApp(canvas, (message) => notices.show(message), parsed.stat
 const ready = app.start().then(
   () => {
     loading.hidden = true;
+    fillExportSizes(element<HTMLSelectElement>('#export-size'), app.maxImageSize);
   },
   (error: unknown) => {
     loading.hidden = true;
@@ -50,6 +58,36 @@ app.onFrame = (milliseconds, gpu) => frameStats.record(milliseconds, gpu);
 frameStats.show(parsed.state.stats);
 app.subscribe((state) => frameStats.show(state.stats));
 
-const report = (error: unknown): void => notices.show(error instanceof Error ? error.message : String(error));
-fillPatternMenu(element<HTMLSelectElement>('#pattern'), app.patterns.list());
-bindControls(app, { pattern: element<HTMLSelectElement>('#pattern'), texture: element<HTMLButtonElement>('#texture') }, report);
+bindControls(
+  app,
+  {
+    pattern: element<HTMLSelectElement>('#pattern'),
+    texture: element<HTMLButtonElement>('#texture'),
+    pause: element<HTMLButtonElement>('#pause'),
+    reset: element<HTMLButtonElement>('#reset-view'),
+  },
+  report,
+);
+buildSettingsPanel(element<HTMLElement>('#settings-body'), app, report);
+listShortcuts(element<HTMLElement>('#shortcuts'));
+bindShortcuts(app, report);
+bindOrbitControls(canvas, app, report);
+
+const imageFile = element<HTMLInputElement>('#image-file');
+element<HTMLButtonElement>('#add-image').addEventListener('click', () => imageFile.click());
+bindImageInput(imageFile, document.body, app, report);
+
+const status = element<HTMLElement>('#status');
+bindUrlSync(app);
+bindCopyLink(element<HTMLButtonElement>('#copy-link'), element<HTMLInputElement>('#link-field'), status, app);
+bindExport(
+  canvas,
+  {
+    size: element<HTMLSelectElement>('#export-size'),
+    save: element<HTMLButtonElement>('#save-png'),
+    progress: element<HTMLProgressElement>('#export-progress'),
+    status,
+  },
+  app,
+  report,
+);

@@ -61,12 +61,16 @@ export class CanvasSizer {
   }
 }
 
+/**
+ * The canvas box in device pixels: devicePixelContentBoxSize where it agrees with the CSS box
+ * times devicePixelRatio (it is exact for fractional ratios), else the CSS box times the ratio
+ * (emulated ratios, as in headless tests, leave devicePixelContentBoxSize at CSS pixels).
+ */
 function devicePixels(entry: ResizeObserverEntry): CanvasSize {
-  const box = entry.devicePixelContentBoxSize?.[0];
-  if (box) return { width: Math.max(1, box.inlineSize), height: Math.max(1, box.blockSize) };
   const dpr = window.devicePixelRatio || 1;
-  return {
-    width: Math.max(1, Math.round(entry.contentRect.width * dpr)),
-    height: Math.max(1, Math.round(entry.contentRect.height * dpr)),
-  };
+  const css = { width: entry.contentRect.width * dpr, height: entry.contentRect.height * dpr };
+  const box = entry.devicePixelContentBoxSize?.[0];
+  const agrees = box && Math.abs(box.inlineSize - css.width) <= 1 && Math.abs(box.blockSize - css.height) <= 1;
+  if (box && agrees) return { width: Math.max(1, box.inlineSize), height: Math.max(1, box.blockSize) };
+  return { width: Math.max(1, Math.round(css.width)), height: Math.max(1, Math.round(css.height)) };
 }

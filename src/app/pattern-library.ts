@@ -16,6 +16,9 @@ const BUILT_IN_URLS: Record<(typeof BUILT_IN_PATTERNS)[number], string> = {
   waves: new URL('../../textures/waves.png', import.meta.url).href,
 };
 
+/** Menu labels of user images are cut to this many characters. */
+const MAX_LABEL = 40;
+
 const capitalised = (name: string): string => name.charAt(0).toUpperCase() + name.slice(1);
 
 export class PatternLibrary {
@@ -51,12 +54,18 @@ export class PatternLibrary {
 
   /** Decodes a user's image; only an image that can be used joins the menu. */
   async addImage(device: GPUDevice, blob: Blob, fileName: string): Promise<{ pattern: Pattern; image: LoadedImage }> {
-    const image = await textureFromBlob(device, blob, fileName);
+    const label = fileName.length > MAX_LABEL ? `${fileName.slice(0, MAX_LABEL - 1)}…` : fileName || 'pasted image';
+    const image = await textureFromBlob(device, blob, label);
     this.userCount += 1;
-    const pattern: Pattern = { name: `image-${this.userCount}`, label: fileName, load: () => textureFromBlob(device, blob, fileName) };
+    const pattern: Pattern = { name: `image-${this.userCount}`, label, load: (d) => textureFromBlob(d, blob, label) };
     this.patterns.push(pattern);
     this.textures.set(pattern.name, Promise.resolve(image));
     return { pattern, image };
+  }
+
+  /** Built-in patterns and user images alike, in menu order. */
+  get count(): number {
+    return this.patterns.length;
   }
 
   /** Forgets every texture (after a device loss they belong to a dead device). */

@@ -1,57 +1,36 @@
-// The running app: owns the scene state, the GPU resources and the render-on-demand loop, and
-// implements what window.torusApp offers (set, frame, pixels, state). Knows nothing of the DOM
-// controls; they talk to it through `set` and `subscribe`.
+// The running app: owns the scene state, the render-on-demand loop and the GPU scene, and
+// implements what window.torusApp and the controls offer. Knows nothing of the DOM controls; they
+// talk to it through `set`, the camera and image methods, and `subscribe`.
 
-import { CanvasReadback, type Pixels } from '../gpu/canvas-readback';
-import { FloorRenderer } from '../gpu/floor-renderer';
-import { FrameTimer } from '../gpu/frame-timer';
-import { SolverBench, type SolverBenchResult } from '../gpu/solver-bench';
-import { GpuUnavailableError, requestGpu, type GpuContext } from '../gpu/gpu-context';
-import { fallbackTexture } from '../gpu/textures';
-import { ShaderCompileError, assembleShader, compileShader, type ShaderPart } from '../gpu/shader-source';
-import { TorusRenderer } from '../gpu/torus-renderer';
+import type { Pixels } from '../gpu/canvas-readback';
+import type { ShaderPart } from '../gpu/shader-source';
+import type { SolverBenchResult } from '../gpu/solver-bench';
+import type { Vec3 } from '../math/vec3';
 import { framePlan, frameValues, resolveEye } from '../scene/frame-values';
+import { applyParams, formatQuery, formatState, type ParamInput } from '../scene/params';
 import { shaderVariant, variantKey } from '../scene/shader-variant';
-import { applyParams, formatState, type ParamInput } from '../scene/params';
-import { MAX_CANVAS_SIZE, poseAt, type SceneState, type Solver } from '../scene/state';
+import { DEFAULT_STATE, MAX_CANVAS_SIZE, poseAt, type SceneState, type Solver } from '../scene/state';
 import { AnimationClock } from './animation-clock';
 import { CanvasSizer } from './canvas-sizer';
+import { GpuScene, type FrameResult } from './gpu-scene';
 import { PatternLibrary } from './pattern-library';
-
-interface Gpu {
-  readonly context: GpuContext;
-  readonly renderer: TorusRenderer;
-  readonly canvasContext: GPUCanvasContext;
-  readonly timer: FrameTimer | null;
-  readonly readback: CanvasReadback;
-  readonly fallback: GPUTexture;
-}
-
-interface FrameResult {
-  readonly milliseconds: number;
-  /** The milliseconds are GPU time from timestamp queries (else wall time). */
-  readonly gpu: boolean;
-  readonly pixels: Pixels | null;
-}
 
 /** Angles folded into (-180, 180] so that a long session keeps short, exact URL values. */
 const wrapDegrees = (a: number): number => a - 360 * Math.ceil((a - 180) / 360);
 
 export class TorusApp {
-  private gpu: Gpu | null = null;
+  private gpu: GpuScene | null = null;
   private texture: GPUTexture | null = null;
   private textureRequest = 0;
   private sizer: CanvasSizer | null = null;
   private readonly clock = new AnimationClock();
   private readonly listeners = new Set<(state: SceneState) => void>();
-  /** Told of every frame the animation loop draws: milliseconds, and whether they are GPU time. */
-  onFrame: ((milliseconds: number, gpu: boolean) => void) | null = null;
   private serial: Promise<unknown> = Promise.resolve();
   private scheduled = false;
   private submittedFrames = 0;
-  private floor: Promise<FloorRenderer> | null = null;
-  private solverBench: Promise<SolverBench> | null = null;
   readonly patterns = new PatternLibrary();
+  /** Told of every frame the animation loop draws: milliseconds, and whether they are GPU time. */
+  onFrame: ((milliseconds: number, gpu: boolean) => void) | null = null;
 
   constructor(
     private readonly canvas: HTMLCanvasElement,
@@ -61,28 +40,9 @@ export class TorusApp {
 
   /** Acquires the GPU, builds every resource and draws the first frame. */
   async start(): Promise<void> {
-    const context = await requestGpu();
-    const { device } = context;
-    const renderer = await TorusRenderer.create(device, context.canvasFormat, shaderVariant(this.state));
-    const canvasContext = this.canvas.getContext('webgpu');
-    if (!canvasContext) throw new GpuUnavailableError('The canvas could not provide a WebGPU context.');
-    canvasContext.configure({
-      device,
-      format: context.canvasFormat,
-      alphaMode: 'opaque',
-      usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
-    });
-    device.addEventListener('uncapturederror', (event) => console.error(`WebGPU error: ${event.error.message}`));
-    this.gpu = {
-      context,
-      renderer,
-      canvasContext,
-      timer: context.timestamps ? new FrameTimer(device) : null,
-      readback: new CanvasReadback(device),
-      fallback: fallbackTexture(device),
-    };
+    this.gpu = await GpuScene.create(this.canvas, shaderVariant(this.state));
     this.state = this.validate(this.state, this.state);
-    const maxSide = Math.min(MAX_CANVAS_SIZE, device.limits.maxTextureDimension2D);
+    const maxSide = Math.min(MAX_CANVAS_SIZE, this.gpu.maxTextureSize);
     const sized = new Promise<void>((resolve) => {
       this.sizer = new CanvasSizer(this.canvas, maxSide, () => {
         resolve();
@@ -91,7 +51,7 @@ export class TorusApp {
     });
     this.sizer?.apply(this.state.size);
     await Promise.race([sized, new Promise((resolve) => setTimeout(resolve, 500))]);
-    await renderer.preparePipeline(shaderVariant(this.state));
+    await this.gpu.renderer.preparePipeline(shaderVariant(this.state));
     await this.showPattern(this.state.pattern);
     if (this.state.animate) this.clock.start();
     await this.frame();
@@ -111,22 +71,25 @@ export class TorusApp {
     return this.submittedFrames;
   }
 
-  /** Compiles WGSL parts on this device; the errors as `file:line:column: ...`, none if it compiles. */
-  async shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]> {
-    if (!this.gpu) throw new Error('The GPU is not ready.');
-    try {
-      await compileShader(this.gpu.context.device, 'TorusApp.shaderCheck', assembleShader(parts));
-      return [];
-    } catch (error) {
-      if (error instanceof ShaderCompileError) return error.messages;
-      throw error;
-    }
+  /** Largest picture side the device can render (for exports). */
+  get maxImageSize(): number {
+    return this.gpu?.maxTextureSize ?? MAX_CANVAS_SIZE;
+  }
+
+  /** The camera position in use: the state's, or the fitted view for this canvas. */
+  currentEye(): Vec3 {
+    return resolveEye(this.state, this.aspect());
   }
 
   /** The state with the pose at this moment folded in and the camera made explicit. */
   describe(): Record<string, string> {
     const folded = this.foldPose(this.state);
     return formatState({ ...folded, eye: resolveEye(folded, this.aspect()) });
+  }
+
+  /** The query string of this moment's picture (a fitted camera stays fitted). */
+  urlQuery(): string {
+    return formatQuery(this.foldPose(this.state));
   }
 
   /** Applies URL-style parameters as if the user had changed them; resolves once in effect. */
@@ -140,7 +103,88 @@ export class TorusApp {
       this.clock.stop();
     }
     for (const warning of result.warnings) console.warn(warning);
-    const next = this.validate(result.state, previous);
+    await this.commit(this.validate(result.state, previous));
+  }
+
+  /** Back to the default camera: the fitted view from the default direction. */
+  resetView(): Promise<void> {
+    return this.commit({ ...this.state, eye: DEFAULT_STATE.eye, target: DEFAULT_STATE.target, fov: DEFAULT_STATE.fov });
+  }
+
+  /**
+   * Decodes a user's image; if it can be used it joins the patterns and is shown. Rejects with a
+   * readable message (and the current texture stays) when it cannot be used at all.
+   */
+  async addImage(image: Blob, fileName: string): Promise<string> {
+    if (!this.gpu) throw new Error('The GPU is not ready.');
+    const { pattern } = await this.patterns.addImage(this.gpu.device, image, fileName);
+    for (const listener of this.listeners) listener(this.state);
+    await this.set({ pattern: pattern.name });
+    return pattern.name;
+  }
+
+  /** Draws one frame now; resolves with its GPU milliseconds (wall time without timestamps). */
+  frame(): Promise<number> {
+    return this.enqueue(async () => (await this.render(false, true)).milliseconds);
+  }
+
+  /** Draws one frame and reads the canvas texture back. */
+  pixels(): Promise<Pixels> {
+    return this.enqueue(async () => {
+      const { pixels } = await this.render(true, true);
+      if (!pixels) throw new Error('no pixels were read');
+      return pixels;
+    });
+  }
+
+  /** This moment's picture at width×height (camera as on screen), rendered off screen. */
+  renderImage(width: number, height: number, onProgress: (fraction: number) => void = () => undefined): Promise<Pixels> {
+    return this.enqueue(async () => {
+      const gpu = this.ready();
+      const state = { ...this.state, eye: this.currentEye(), size: null };
+      await gpu.renderer.preparePipeline(shaderVariant(state));
+      const plan = framePlan(state, this.clock.seconds(), width, height);
+      const texture = this.texture ?? gpu.fallback;
+      return gpu.renderOffscreen(
+        width,
+        height,
+        (encoder, target, band, first) => gpu.renderer.encode(encoder, target, plan, texture, { keep: !first, within: band }),
+        onProgress,
+      );
+    });
+  }
+
+  /** Draws the benchmark floor (a constant-colour full-screen pass) now; its GPU milliseconds. */
+  floorFrame(): Promise<number> {
+    return this.enqueue(() => this.ready().floorFrame());
+  }
+
+  /** Intersects every pixel ray of the current camera at width×height with `solver`, alone. */
+  benchSolver(width: number, height: number, solver: Solver): Promise<SolverBenchResult> {
+    return this.enqueue(() => {
+      const values = frameValues(this.state, this.clock.seconds(), width, height);
+      return this.ready().benchSolver(values, solver, shaderVariant(this.state).factoredField);
+    });
+  }
+
+  shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]> {
+    return this.ready().shaderErrors(parts);
+  }
+
+  private ready(): GpuScene {
+    if (!this.gpu) throw new Error('The GPU is not ready.');
+    return this.gpu;
+  }
+
+  private enqueue<T>(task: () => Promise<T>): Promise<T> {
+    const run = this.serial.then(task, task);
+    this.serial = run.catch(() => undefined);
+    return run;
+  }
+
+  /** Makes `next` the state: tells the listeners, prepares what it needs, then draws. */
+  private async commit(next: SceneState): Promise<void> {
+    const previous = this.state;
     if (next.animate) this.clock.start();
     this.state = next;
     for (const listener of this.listeners) listener(next);
@@ -158,60 +202,14 @@ export class TorusApp {
     this.requestRender();
   }
 
-  /** Draws one frame now; resolves with its GPU milliseconds (wall time without timestamps). */
-  frame(): Promise<number> {
-    return this.enqueue(async () => {
-      await this.gpu?.renderer.preparePipeline(shaderVariant(this.state));
-      return (await this.render(false)).milliseconds;
-    });
-  }
-
-  /** Draws one frame and reads the canvas texture back. */
-  pixels(): Promise<Pixels> {
-    return this.enqueue(async () => {
-      await this.gpu?.renderer.preparePipeline(shaderVariant(this.state));
-      const { pixels } = await this.render(true);
-      if (!pixels) throw new Error('no pixels were read');
-      return pixels;
-    });
-  }
-
-  /** Draws the benchmark floor (a constant-colour full-screen pass) now; its GPU milliseconds. */
-  floorFrame(): Promise<number> {
-    return this.enqueue(async () => {
-      const gpu = this.gpu;
-      if (!gpu) throw new Error('The renderer is not ready.');
-      this.floor ??= FloorRenderer.create(gpu.context.device, gpu.context.canvasFormat);
-      const floor = await this.floor;
-      return (await this.submit((encoder, target, timestamps) => floor.encode(encoder, target.createView(), timestamps), false, true)).milliseconds;
-    });
-  }
-
-  /** Intersects every pixel ray of the current camera at width×height with `solver`, alone. */
-  benchSolver(width: number, height: number, solver: Solver): Promise<SolverBenchResult> {
-    return this.enqueue(async () => {
-      const gpu = this.gpu;
-      if (!gpu) throw new Error('The renderer is not ready.');
-      this.solverBench ??= SolverBench.create(gpu.context.device, gpu.context.timestamps);
-      const values = frameValues(this.state, this.clock.seconds(), width, height);
-      return (await this.solverBench).run(values, solver, shaderVariant(this.state).factoredField);
-    });
-  }
-
-  private enqueue<T>(task: () => Promise<T>): Promise<T> {
-    const run = this.serial.then(task, task);
-    this.serial = run.catch(() => undefined);
-    return run;
-  }
-
   /** Values the app cannot use are replaced by what it had, with a console warning. */
   private validate(state: SceneState, base: SceneState): SceneState {
     let next = state;
     if (!this.patterns.has(next.pattern)) {
       console.warn(`Unknown pattern ${JSON.stringify(next.pattern)}; keeping ${base.pattern}.`);
-      next = { ...next, pattern: this.patterns.has(base.pattern) ? base.pattern : 'checkered' };
+      next = { ...next, pattern: this.patterns.has(base.pattern) ? base.pattern : DEFAULT_STATE.pattern };
     }
-    const limit = this.gpu?.context.device.limits.maxTextureDimension2D ?? MAX_CANVAS_SIZE;
+    const limit = Math.min(MAX_CANVAS_SIZE, this.gpu?.maxTextureSize ?? MAX_CANVAS_SIZE);
     if (next.size && Math.max(next.size.width, next.size.height) > limit) {
       console.warn(`Canvas size ${next.size.width}x${next.size.height} exceeds this device's limit of ${limit}.`);
       next = { ...next, size: base.size && Math.max(base.size.width, base.size.height) <= limit ? base.size : null };
@@ -236,10 +234,10 @@ export class TorusApp {
     const request = ++this.textureRequest;
     let texture = gpu.fallback;
     try {
-      const image = await this.patterns.texture(gpu.context.device, name);
+      const image = await this.patterns.texture(gpu.device, name);
       if (image.downscaledFrom) {
         const { width, height } = image.downscaledFrom;
-        this.notify(`The image was ${width}×${height}, larger than this GPU allows; it was scaled down to fit.`);
+        this.notify(`The image was ${width}×${height}, larger than this GPU allows (${gpu.maxTextureSize}); it was scaled down to fit.`);
       }
       texture = image.texture;
     } catch (error) {
@@ -255,7 +253,7 @@ export class TorusApp {
     this.scheduled = true;
     requestAnimationFrame(() => {
       this.scheduled = false;
-      // A frame whose pipeline is still being built is skipped; set() asks again once it is ready.
+      // A frame whose pipeline is still being built is skipped; commit() asks again once it is ready.
       if (this.gpu?.renderer.isReady(shaderVariant(this.state))) {
         this.render(false, false)
           .then((frame) => this.onFrame?.(frame.milliseconds, frame.gpu))
@@ -265,42 +263,18 @@ export class TorusApp {
     });
   }
 
-  /** `timedAlways`: a frame asked for through the API, whose time is its result. */
-  private render(readPixels: boolean, timedAlways = true): Promise<FrameResult> {
+  /** `asked`: a frame asked for through the API, always timed, whose pipeline is awaited. */
+  private async render(readPixels: boolean, asked: boolean): Promise<FrameResult> {
+    const gpu = this.ready();
+    if (asked) await gpu.renderer.preparePipeline(shaderVariant(this.state));
     const texture = this.texture;
-    if (!this.gpu || !texture) return Promise.reject(new Error('The renderer is not ready.'));
+    if (!texture) throw new Error('The renderer is not ready.');
     const plan = framePlan(this.state, this.clock.seconds(), this.canvas.width, this.canvas.height);
-    const { renderer } = this.gpu;
-    return this.submit(
-      (encoder, target, timestamps) => renderer.encode(encoder, target.createView(), plan, texture, timestamps),
-      readPixels,
-      timedAlways,
-    );
-  }
-
-  /** Encodes one pass into the canvas texture, submits it and waits for the GPU. */
-  private async submit(
-    encodePass: (encoder: GPUCommandEncoder, target: GPUTexture, timestamps: GPURenderPassTimestampWrites | undefined) => void,
-    readPixels: boolean,
-    timedAlways: boolean,
-  ): Promise<FrameResult> {
-    const gpu = this.gpu;
-    if (!gpu) throw new Error('The renderer is not ready.');
-    const { device } = gpu.context;
-    const target = gpu.canvasContext.getCurrentTexture();
-    const encoder = device.createCommandEncoder({ label: 'TorusApp.frame' });
-    // Frames of the animation loop are timed only for the frame-time display.
-    const timestamps = timedAlways || this.state.stats ? gpu.timer?.passTimestamps() : undefined;
-    encodePass(encoder, target, timestamps);
-    const timed = timestamps ? (gpu.timer?.resolve(encoder) ?? false) : false;
-    if (readPixels) gpu.readback.copy(encoder, target);
-    const submittedAt = performance.now();
-    device.queue.submit([encoder.finish()]);
     this.submittedFrames += 1;
-    const pixels = readPixels ? gpu.readback.read(gpu.context.canvasFormat) : null;
-    await device.queue.onSubmittedWorkDone();
-    const wall = performance.now() - submittedAt;
-    const gpuMs = timed && gpu.timer ? await gpu.timer.read() : null;
-    return { milliseconds: gpuMs ?? wall, gpu: gpuMs !== null, pixels: pixels ? await pixels : null };
+    return gpu.submit((encoder, target, timestampWrites) => gpu.renderer.encode(encoder, target, plan, texture, { timestampWrites }), {
+      readPixels,
+      // Frames of the animation loop are timed only for the frame-time display.
+      timed: asked || this.state.stats,
+    });
   }
 }

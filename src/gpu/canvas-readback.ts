@@ -32,6 +32,12 @@ export class CanvasReadback {
     encoder.copyTextureToBuffer({ texture }, { buffer: this.buffer, bytesPerRow }, [texture.width, texture.height]);
   }
 
+  /** Frees the staging buffer. */
+  destroy(): void {
+    this.buffer?.destroy();
+    this.buffer = null;
+  }
+
   /** After submit: the copied pixels as RGBA, whatever the canvas format's channel order. */
   async read(format: GPUTextureFormat): Promise<Pixels> {
     const buffer = this.buffer;

@@ -29,14 +29,18 @@ export async function loadTexture(device: GPUDevice, url: string, label = url): 
   return textureFromBlob(device, await response.blob(), label);
 }
 
+/** Files above this are refused before decoding: they would not fit a texture anyway. */
+export const MAX_IMAGE_BYTES = 64 * 1024 * 1024;
+
 /** Decodes `blob` and uploads it, scaled down to fit `maxTextureDimension2D` if need be. */
 export async function textureFromBlob(device: GPUDevice, blob: Blob, label: string): Promise<LoadedImage> {
   if (blob.size === 0) throw new TextureLoadError(`${label} is empty`);
+  if (blob.size > MAX_IMAGE_BYTES) throw new TextureLoadError(`${label} is larger than ${MAX_IMAGE_BYTES / 1024 / 1024} MB`);
   let bitmap: ImageBitmap;
   try {
     bitmap = await createImageBitmap(blob, { premultiplyAlpha: 'none' });
   } catch {
-    throw new TextureLoadError(`${label} is not an image this browser can decode`);
+    throw new TextureLoadError(`${label} could not be decoded: it is not an image this browser can read, or it is corrupt or truncated`);
   }
   const limit = device.limits.maxTextureDimension2D;
   let downscaledFrom: LoadedImage['downscaledFrom'] = null;

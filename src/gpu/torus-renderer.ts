@@ -4,6 +4,7 @@
 
 import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
 import type { FramePlan } from '../scene/frame-values';
+import type { PixelRect } from '../scene/screen-bound';
 import { overrideConstants, variantKey, type ShaderVariant } from '../scene/shader-variant';
 import { RENDER_SHADER_PARTS, assembleShader, compileShader } from './shader-source';
 
@@ -109,13 +110,16 @@ export class TorusRenderer {
     this.bindGroup(texture);
   }
 
-  /** The pass of `plan`: cleared to the miss colour, rays traced only inside `plan.rect`. */
+  /**
+   * The pass of `plan`: cleared to the miss colour (unless `keep`, which keeps what the target
+   * holds, for tiled exports), rays traced only inside `plan.rect` ∩ `within`.
+   */
   encode(
     encoder: GPUCommandEncoder,
     target: GPUTextureView,
     plan: FramePlan,
     texture: GPUTexture,
-    timestampWrites?: GPURenderPassTimestampWrites,
+    options: { timestampWrites?: GPURenderPassTimestampWrites | undefined; keep?: boolean; within?: PixelRect } = {},
   ): void {
     const pipeline = this.ready.get(variantKey(plan.variant));
     if (!pipeline) throw new Error(`TorusRenderer: the pipeline ${variantKey(plan.variant)} is not ready`);
@@ -124,10 +128,10 @@ export class TorusRenderer {
     const [r, g, b, a] = plan.clear;
     const pass = encoder.beginRenderPass({
       label: 'TorusRenderer.pass',
-      colorAttachments: [{ view: target, loadOp: 'clear', storeOp: 'store', clearValue: { r, g, b, a } }],
-      ...(timestampWrites ? { timestampWrites } : {}),
+      colorAttachments: [{ view: target, loadOp: options.keep ? 'load' : 'clear', storeOp: 'store', clearValue: { r, g, b, a } }],
+      ...(options.timestampWrites ? { timestampWrites: options.timestampWrites } : {}),
     });
-    const { x, y, width, height } = plan.rect;
+    const { x, y, width, height } = options.within ? intersect(plan.rect, options.within) : plan.rect;
     if (width > 0 && height > 0) {
       pass.setPipeline(pipeline);
       pass.setBindGroup(0, this.bindGroup(texture));
@@ -136,4 +140,10 @@ export class TorusRenderer {
     }
     pass.end();
   }
+}
+
+function intersect(a: PixelRect, b: PixelRect): PixelRect {
+  const x = Math.max(a.x, b.x);
+  const y = Math.max(a.y, b.y);
+  return { x, y, width: Math.max(0, Math.min(a.x + a.width, b.x + b.width) - x), height: Math.max(0, Math.min(a.y + a.height, b.y + b.height) - y) };
 }

@@ -4,6 +4,7 @@
 
 import { apply, transpose, type Mat3 } from '../math/rotation';
 import { cross, dot, length, normalize, scale, sub, add, type Vec3 } from '../math/vec3';
+import { MAX_COORDINATE } from './state';
 
 export interface CameraBasis {
   readonly forward: Vec3;
@@ -34,12 +35,33 @@ export function primaryRayDir(basis: CameraBasis, i: number, j: number, width: n
 /** Margin around the torus's bounding sphere in the fitted view. */
 const FIT_MARGIN = 1.12;
 
-/** Eye that frames a torus of outer radius `R + r` around `target` from `direction`. */
+/** How far from `from` along unit `dir` a point stays within the coordinate box |·| ≤ limit. */
+function reachInBox(from: Vec3, dir: Vec3, limit: number): number {
+  let reach = Number.POSITIVE_INFINITY;
+  for (const k of [0, 1, 2] as const) {
+    if (dir[k] > 0) reach = Math.min(reach, (limit - from[k]) / dir[k]);
+    if (dir[k] < 0) reach = Math.min(reach, (-limit - from[k]) / dir[k]);
+  }
+  return Math.max(0, reach);
+}
+
+/**
+ * Eye that frames a torus of outer radius `R + r` around `target` from `direction`, kept within
+ * the contract's coordinate range (|·| ≤ 1e6): where the fit would go beyond it, the eye stops
+ * at the edge (from the opposite side if the target sits on that edge).
+ */
 export function fittedEye(target: Vec3, direction: Vec3, outerRadius: number, fovDegrees: number, aspect: number): Vec3 {
   const halfY = (fovDegrees * Math.PI) / 360;
   const halfX = Math.atan(Math.tan(halfY) * aspect);
   const distance = (outerRadius * FIT_MARGIN) / Math.sin(Math.min(halfX, halfY));
-  return add(target, scale(normalize(direction), distance));
+  let dir = normalize(direction);
+  let reach = reachInBox(target, dir, MAX_COORDINATE);
+  const back = reachInBox(target, scale(dir, -1), MAX_COORDINATE);
+  if (reach < distance && back > reach) {
+    dir = scale(dir, -1);
+    reach = back;
+  }
+  return add(target, scale(dir, Math.min(distance, reach)));
 }
 
 /** What the shader needs to build a pixel's ray in the torus frame (R = 1 units). */

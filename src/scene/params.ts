@@ -11,6 +11,8 @@ import {
   MAX_CANVAS_SIZE,
   MAX_COORDINATE,
   MIN_MINOR_RATIO,
+  SHININESS_RANGE,
+  SPEED_LIMIT,
   SOLVERS,
   VIEWS,
   type CanvasSize,
@@ -133,11 +135,14 @@ const PARAMS = {
   filter: spec({ key: 'filter', parse: parseChoice(FILTERS), format: formatText }),
   size: spec({ key: 'size', parse: parseSize, format: (v) => (v ? `${v.width}x${v.height}` : null) }),
   animate: spec({ key: 'animate', parse: parseSwitch, format: formatSwitch }),
-  spinSpeed: spec({ key: 'spinSpeed', parse: numberIn(-3600, 3600), format: formatNumber }),
-  tiltSpeed: spec({ key: 'tiltSpeed', parse: numberIn(-3600, 3600), format: formatNumber }),
-  lightSpeed: spec({ key: 'lightSpeed', parse: numberIn(-3600, 3600), format: formatNumber }),
+  spinSpeed: spec({ key: 'spinSpeed', parse: numberIn(-SPEED_LIMIT, SPEED_LIMIT), format: formatNumber }),
+  tiltSpeed: spec({ key: 'tiltSpeed', parse: numberIn(-SPEED_LIMIT, SPEED_LIMIT), format: formatNumber }),
+  lightSpeed: spec({ key: 'lightSpeed', parse: numberIn(-SPEED_LIMIT, SPEED_LIMIT), format: formatNumber }),
   solver: spec({ key: 'solver', parse: parseChoice(SOLVERS), format: formatText }),
   stats: spec({ key: 'stats', parse: parseSwitch, format: formatSwitch }),
+  specular: spec({ key: 'specular', parse: parseSwitch, format: formatSwitch }),
+  shininess: spec({ key: 'shininess', parse: numberIn(...SHININESS_RANGE), format: formatNumber }),
+  shadows: spec({ key: 'shadows', parse: parseSwitch, format: formatSwitch }),
 } as const;
 
 export type ParamName = keyof typeof PARAMS;

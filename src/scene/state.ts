@@ -49,12 +49,19 @@ export interface SceneState {
   readonly solver: Solver;
   /** Show the frame-time display. */
   readonly stats: boolean;
+  /** Blinn–Phong highlight, and its exponent. */
+  readonly specular: boolean;
+  readonly shininess: number;
+  /** Shadow rays against the torus itself. */
+  readonly shadows: boolean;
 }
 
 export const DEFAULT_MINOR_RATIO = 0.4;
 export const MIN_MINOR_RATIO = 1e-4;
 export const MAX_COORDINATE = 1e6;
 export const MAX_CANVAS_SIZE = 4096;
+export const SHININESS_RANGE = [1, 1000] as const;
+export const SPEED_LIMIT = 3600;
 
 export const DEFAULT_STATE: SceneState = {
   majorRadius: 1,
@@ -78,6 +85,9 @@ export const DEFAULT_STATE: SceneState = {
   lightSpeed: 0,
   solver: 'robust',
   stats: true,
+  specular: true,
+  shininess: 40,
+  shadows: true,
 };
 
 /** Direction the default camera looks from, relative to the target. */

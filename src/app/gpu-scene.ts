@@ -1,0 +1,146 @@
+// The GPU side of the app: device, canvas context and every GPU resource, built once. A frame is
+// one command encoder and one submit into the canvas texture; exports render into a texture of
+// their own, tile by tile. Rebuilt as a whole when the device is lost.
+
+import { CanvasReadback, type Pixels } from '../gpu/canvas-readback';
+import { FloorRenderer } from '../gpu/floor-renderer';
+import { FrameTimer } from '../gpu/frame-timer';
+import { GpuUnavailableError, requestGpu, type GpuContext } from '../gpu/gpu-context';
+import { ShaderCompileError, assembleShader, compileShader, type ShaderPart } from '../gpu/shader-source';
+import { SolverBench, type SolverBenchResult } from '../gpu/solver-bench';
+import { fallbackTexture } from '../gpu/textures';
+import { TorusRenderer } from '../gpu/torus-renderer';
+import type { FrameValues } from '../scene/frame-uniforms';
+import type { PixelRect } from '../scene/screen-bound';
+import type { ShaderVariant } from '../scene/shader-variant';
+import type { Solver } from '../scene/state';
+
+export interface FrameResult {
+  readonly milliseconds: number;
+  /** The milliseconds are GPU time from timestamp queries (else wall time). */
+  readonly gpu: boolean;
+  readonly pixels: Pixels | null;
+}
+
+export type EncodePass = (encoder: GPUCommandEncoder, target: GPUTextureView, timestamps: GPURenderPassTimestampWrites | undefined) => void;
+
+/** Rows per export tile: small enough to report progress, large enough to stay efficient. */
+const EXPORT_TILE_ROWS = 256;
+
+export class GpuScene {
+  private floor: Promise<FloorRenderer> | null = null;
+  private solverBench: Promise<SolverBench> | null = null;
+
+  private constructor(
+    readonly context: GpuContext,
+    readonly renderer: TorusRenderer,
+    private readonly canvasContext: GPUCanvasContext,
+    private readonly timer: FrameTimer | null,
+    private readonly readback: CanvasReadback,
+    /** Shown when a pattern cannot be loaded. */
+    readonly fallback: GPUTexture,
+  ) {}
+
+  static async create(canvas: HTMLCanvasElement, first: ShaderVariant): Promise<GpuScene> {
+    const context = await requestGpu();
+    const { device } = context;
+    device.addEventListener('uncapturederror', (event) => console.error(`WebGPU error: ${event.error.message}`));
+    const renderer = await TorusRenderer.create(device, context.canvasFormat, first);
+    const canvasContext = canvas.getContext('webgpu');
+    if (!canvasContext) throw new GpuUnavailableError('The canvas could not provide a WebGPU context.');
+    canvasContext.configure({
+      device,
+      format: context.canvasFormat,
+      alphaMode: 'opaque',
+      usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
+    });
+    const timer = context.timestamps ? new FrameTimer(device) : null;
+    return new GpuScene(context, renderer, canvasContext, timer, new CanvasReadback(device), fallbackTexture(device));
+  }
+
+  get device(): GPUDevice {
+    return this.context.device;
+  }
+
+  /** Largest texture side this device takes. */
+  get maxTextureSize(): number {
+    return this.device.limits.maxTextureDimension2D;
+  }
+
+  /** Encodes one pass into the canvas texture, submits it and waits for the GPU. */
+  async submit(encodePass: EncodePass, options: { readPixels: boolean; timed: boolean }): Promise<FrameResult> {
+    const { device } = this;
+    const target = this.canvasContext.getCurrentTexture();
+    const encoder = device.createCommandEncoder({ label: 'GpuScene.frame' });
+    const timestamps = options.timed ? this.timer?.passTimestamps() : undefined;
+    encodePass(encoder, target.createView(), timestamps);
+    const timed = timestamps ? (this.timer?.resolve(encoder) ?? false) : false;
+    if (options.readPixels) this.readback.copy(encoder, target);
+    const submittedAt = performance.now();
+    device.queue.submit([encoder.finish()]);
+    const pixels = options.readPixels ? this.readback.read(this.context.canvasFormat) : null;
+    await device.queue.onSubmittedWorkDone();
+    const wall = performance.now() - submittedAt;
+    const gpuMs = timed && this.timer ? await this.timer.read() : null;
+    return { milliseconds: gpuMs ?? wall, gpu: gpuMs !== null, pixels: pixels ? await pixels : null };
+  }
+
+  /** The benchmark floor: a constant-colour full-screen pass; its milliseconds. */
+  async floorFrame(): Promise<number> {
+    this.floor ??= FloorRenderer.create(this.device, this.context.canvasFormat);
+    const floor = await this.floor;
+    return (await this.submit((encoder, target, timestamps) => floor.encode(encoder, target, timestamps), { readPixels: false, timed: true })).milliseconds;
+  }
+
+  /** Intersections alone, in a compute pass, for every pixel ray of `values`. */
+  async benchSolver(values: FrameValues, solver: Solver, factoredField: boolean): Promise<SolverBenchResult> {
+    this.solverBench ??= SolverBench.create(this.device, this.context.timestamps);
+    return (await this.solverBench).run(values, solver, factoredField);
+  }
+
+  /** Compiles WGSL parts on this device; the errors as `file:line:column: ...`, none if it compiles. */
+  async shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]> {
+    try {
+      await compileShader(this.device, 'GpuScene.shaderCheck', assembleShader(parts));
+      return [];
+    } catch (error) {
+      if (error instanceof ShaderCompileError) return error.messages;
+      throw error;
+    }
+  }
+
+  /**
+   * Renders a width×height picture into a texture of its own, one band of rows per submit
+   * (`encodeTile` draws the band, clearing the texture on the first), and reads it back.
+   */
+  async renderOffscreen(
+    width: number,
+    height: number,
+    encodeTile: (encoder: GPUCommandEncoder, target: GPUTextureView, band: PixelRect, first: boolean) => void,
+    onProgress: (fraction: number) => void,
+  ): Promise<Pixels> {
+    const texture = this.device.createTexture({
+      label: 'GpuScene.export',
+      size: [width, height],
+      format: this.context.canvasFormat,
+      usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
+    });
+    const readback = new CanvasReadback(this.device);
+    try {
+      const view = texture.createView();
+      for (let y = 0; y < height; y += EXPORT_TILE_ROWS) {
+        const encoder = this.device.createCommandEncoder({ label: 'GpuScene.exportTile' });
+        const band = { x: 0, y, width, height: Math.min(EXPORT_TILE_ROWS, height - y) };
+        encodeTile(encoder, view, band, y === 0);
+        if (y + band.height >= height) readback.copy(encoder, texture);
+        this.device.queue.submit([encoder.finish()]);
+        await this.device.queue.onSubmittedWorkDone();
+        onProgress(Math.min(1, (y + band.height) / height));
+      }
+      return await readback.read(this.context.canvasFormat);
+    } finally {
+      texture.destroy();
+      readback.destroy();
+    }
+  }
+}

@@ -1,0 +1,45 @@
+// Keyboard shortcuts for the whole page, ignored while a form control has focus (so Space still
+// presses a focused button and arrows still move a slider) or a modifier key is held.
+
+import { nextPattern, toggleTexture, togglePlaying, type ControlledApp } from './controls';
+
+export const SHORTCUTS: readonly { key: string; label: string; what: string }[] = [
+  { key: ' ', label: 'Space', what: 'pause / play' },
+  { key: 't', label: 'T', what: 'texture on / off' },
+  { key: 'n', label: 'N', what: 'next pattern' },
+  { key: 'r', label: 'R', what: 'reset the view' },
+];
+
+function inFormControl(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  return target.isContentEditable || ['INPUT', 'SELECT', 'TEXTAREA', 'BUTTON', 'SUMMARY'].includes(target.tagName);
+}
+
+export function bindShortcuts(app: ControlledApp, report: (error: unknown) => void): void {
+  document.addEventListener('keydown', (event) => {
+    if (event.defaultPrevented || event.ctrlKey || event.metaKey || event.altKey || inFormControl(event.target)) return;
+    const actions: Record<string, () => Promise<void>> = {
+      ' ': () => togglePlaying(app),
+      t: () => toggleTexture(app),
+      n: () => app.set({ pattern: nextPattern(app) }),
+      r: () => app.resetView(),
+    };
+    const action = actions[event.key.toLowerCase()];
+    if (!action) return;
+    event.preventDefault();
+    action().catch(report);
+  });
+}
+
+/** The shortcuts as a definition list, for the page. */
+export function listShortcuts(list: HTMLElement): void {
+  for (const { label, what } of SHORTCUTS) {
+    const term = document.createElement('dt');
+    const key = document.createElement('kbd');
+    key.textContent = label;
+    term.append(key);
+    const description = document.createElement('dd');
+    description.textContent = what;
+    list.append(term, description);
+  }
+}

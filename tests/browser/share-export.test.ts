@@ -1,0 +1,112 @@
+// Shareable state and export: the address follows every change with replaceState (no history
+// entries), "Copy link" copies a link that reproduces the picture exactly, and "Save PNG" saves
+// the picture at the canvas size (pixel-identical) or larger, with progress.
+
+import { existsSync, mkdirSync, readdirSync, rmSync } from 'node:fs';
+import { resolve } from 'node:path';
+import type { Page } from 'puppeteer-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { BrowserSession, type AppPage } from './support/browser-session';
+import { OUTPUT_DIR } from './support/golden';
+import { compareImages, readCanvas, readPng } from './support/images';
+
+let session: BrowserSession;
+let app: AppPage;
+const VIEWPORT = { width: 1000, height: 700 };
+const downloads = resolve(OUTPUT_DIR, 'downloads');
+
+beforeAll(async () => {
+  session = await BrowserSession.start();
+  const origin = new URL(session.url()).origin;
+  await session.browser.defaultBrowserContext().overridePermissions(origin, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
+  app = await session.open('', VIEWPORT);
+});
+afterAll(async () => session?.close());
+
+const settle = (page: Page, ms = 350) => new Promise((r) => setTimeout(r, ms));
+
+async function waitForFile(name: string): Promise<string> {
+  const path = resolve(downloads, name);
+  for (let k = 0; k < 300 && !existsSync(path); k++) await new Promise((r) => setTimeout(r, 100));
+  if (!existsSync(path)) {
+    const said = await app.page.$eval('#status', (s) => s.textContent);
+    throw new Error(`no download ${name}; found ${readdirSync(downloads).join(', ')}; the page said ${said}`);
+  }
+  await new Promise((r) => setTimeout(r, 200));
+  return path;
+}
+
+describe('the address', () => {
+  it('follows changes without adding history entries', async () => {
+    const length = await app.page.evaluate(() => history.length);
+    for (const fov of ['30', '35', '40']) await app.page.evaluate((f) => window.torusApp.set({ fov: f }), fov);
+    await app.page.evaluate(() => window.torusApp.set({ pattern: 'waves', light: '120,25' }));
+    await settle(app.page);
+    const query = new URLSearchParams(await app.page.evaluate(() => location.search));
+    expect(query.get('fov')).toBe('40');
+    expect(query.get('pattern')).toBe('waves');
+    expect(query.get('light')).toBe('120,25');
+    expect(await app.page.evaluate(() => history.length)).toBe(length);
+  });
+});
+
+describe('Copy link', () => {
+  it('copies a link that reproduces the paused picture exactly', async () => {
+    await settle(app.page, 600);
+    // A fixed drawing buffer: the notices and status line may move the page's layout.
+    await app.page.evaluate(() => window.torusApp.set({ animate: '0', eye: '2.1,1.7,3.2', texture: '1', spinSpeed: '31', size: '400x300' }));
+    await app.page.click('#copy-link');
+    await settle(app.page, 100);
+    const link = await app.page.evaluate(() => navigator.clipboard.readText());
+    expect(link).toMatch(/^http:\/\/127\.0\.0\.1:\d+\/torus-tracer\/\?/);
+    expect(await app.page.$eval('#status', (s) => s.textContent)).toMatch(/Link copied.*built-in patterns only/);
+    const original = await readCanvas(app.page);
+    const copy = await session.open(link.slice(session.url().length + 1), VIEWPORT);
+    const reopened = await readCanvas(copy.page);
+    expect(compareImages(reopened, original, 0).differing).toBe(0);
+    expect(copy.problems).toEqual([]);
+    await copy.page.close();
+  });
+});
+
+describe('Save PNG', () => {
+  beforeAll(async () => {
+    rmSync(downloads, { recursive: true, force: true });
+    mkdirSync(downloads, { recursive: true });
+    const client = await session.browser.target().createCDPSession();
+    await client.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  });
+
+  it('saves the canvas-size picture, identical to the canvas', async () => {
+    const shown = await readCanvas(app.page);
+    await app.page.select('#export-size', 'canvas');
+    await app.page.click('#save-png');
+    const saved = readPng(await waitForFile(`torus-${shown.width}x${shown.height}.png`));
+    expect(compareImages(saved, shown, 0).differing).toBe(0);
+    expect(await app.page.$eval('#status', (s) => s.textContent)).toMatch(/^Saved torus-\d+x\d+\.png/);
+  });
+
+  it('saves 3840 × 2160, off screen, showing progress while it renders', async () => {
+    await app.page.evaluate(() => {
+      const bar = document.querySelector('#export-progress') as HTMLProgressElement;
+      (window as unknown as { progressSeen: boolean }).progressSeen = false;
+      new MutationObserver(() => {
+        if (!bar.hidden) (window as unknown as { progressSeen: boolean }).progressSeen = true;
+      }).observe(bar, { attributes: true });
+    });
+    await app.page.evaluate(() => window.torusApp.set({ aa: '0' }));
+    await app.page.select('#export-size', '3840x2160');
+    await app.page.click('#save-png');
+    const saved = readPng(await waitForFile('torus-3840x2160.png'));
+    expect([saved.width, saved.height]).toEqual([3840, 2160]);
+    expect(await app.page.evaluate(() => (window as unknown as { progressSeen: boolean }).progressSeen)).toBe(true);
+    expect(await app.page.$eval('#export-progress', (p) => (p as HTMLElement).hidden)).toBe(true);
+    expect(await app.page.$eval('#save-png', (b) => (b as HTMLButtonElement).disabled)).toBe(false);
+  });
+
+  it('offers only sizes within the device limit', async () => {
+    const sizes = await app.page.$$eval('#export-size option', (list) => list.map((o) => (o as HTMLOptionElement).value));
+    expect(sizes).toEqual(['canvas', '1920x1080', '2560x1440', '3840x2160', '7680x4320']);
+    expect(app.problems).toEqual([]);
+  });
+});

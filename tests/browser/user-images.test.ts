@@ -1,0 +1,141 @@
+// The user's own images through the file input (real files), a drop on the page and a paste: a
+// good image joins the pattern menu and shows on the torus; a broken one gets a clear message
+// and the texture on screen stays as it was.
+
+import { readFileSync } from 'node:fs';
+import type { Page } from 'puppeteer-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { BrowserSession, type AppPage } from './support/browser-session';
+import { saveScreenshot } from './support/golden';
+import { pixelAt, readCanvas, type Image } from './support/images';
+import { imageFixtures, pngBytes } from './support/image-files';
+
+let session: BrowserSession;
+let app: AppPage;
+const files = imageFixtures();
+
+beforeAll(async () => {
+  session = await BrowserSession.start();
+  app = await session.open('size=160x160&animate=0', { width: 1000, height: 700 });
+});
+afterAll(async () => session?.close());
+
+const state = (page: Page) => page.evaluate(() => window.torusApp.state());
+const notices = (page: Page) => page.$$eval('#notices li span', (list) => list.map((n) => n.textContent ?? ''));
+
+async function upload(page: Page, path: string): Promise<void> {
+  const input = (await page.$('input#image-file'))!;
+  await input.uploadFile(path);
+}
+
+/** Waits until `check` holds (the app decodes images asynchronously). */
+async function until(check: () => Promise<boolean>, what: string): Promise<void> {
+  for (let k = 0; k < 100; k++) {
+    if (await check()) return;
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  throw new Error(`timed out waiting for ${what}`);
+}
+
+function countColour(image: Image, match: (rgb: [number, number, number]) => boolean): number {
+  let n = 0;
+  for (let y = 0; y < image.height; y++) {
+    for (let x = 0; x < image.width; x++) {
+      const [r, g, b] = pixelAt(image, x, y);
+      if (match([r, g, b])) n++;
+    }
+  }
+  return n;
+}
+
+const greenish = ([r, g, b]: [number, number, number]) => g > 90 && g > 2 * r && g > 1.5 * b;
+
+describe('a good image', () => {
+  it('joins the pattern menu and shows on the torus', async () => {
+    await upload(app.page, files.good);
+    await until(async () => (await state(app.page)).pattern === 'image-1', 'the image to be chosen');
+    const options = await app.page.$$eval('#pattern option', (list) => list.map((o) => o.textContent));
+    expect(options).toEqual(['Checkered', 'Geometric', 'Waves', 'stripes.png']);
+    expect(await app.page.$eval('#pattern', (s) => (s as HTMLSelectElement).value)).toBe('image-1');
+    const image = await readCanvas(app.page);
+    saveScreenshot('user-image-stripes', image);
+    expect(countColour(image, greenish)).toBeGreaterThan(300);
+  });
+});
+
+describe('images that cannot be used', () => {
+  const broken: [string, keyof typeof files, RegExp][] = [
+    ['a truncated PNG', 'truncated', /truncated\.png could not be decoded/],
+    ['an empty file', 'empty', /empty\.png is empty/],
+    ['a text file named .png', 'text', /notes\.png could not be decoded/],
+    ['a format the browser cannot decode', 'tiff', /scan\.tiff could not be decoded/],
+    ['an SVG with a script', 'svg', /script\.svg could not be decoded/],
+  ];
+  for (const [what, key, message] of broken) {
+    it(`${what}: says why and keeps the texture`, async () => {
+      const before = await readCanvas(app.page);
+      const pattern = (await state(app.page)).pattern;
+      const count = (await notices(app.page)).length;
+      await upload(app.page, files[key]);
+      await until(async () => (await notices(app.page)).some((n) => message.test(n)), `a notice matching ${message}`);
+      expect((await notices(app.page)).length).toBeGreaterThan(Math.min(count, 3));
+      expect((await state(app.page)).pattern).toBe(pattern);
+      const after = await readCanvas(app.page);
+      expect(Buffer.compare(Buffer.from(before.data), Buffer.from(after.data))).toBe(0);
+      expect(await app.page.$$eval('#pattern option', (list) => list.length)).toBe(4);
+    });
+  }
+
+  it('never runs the script inside an SVG', async () => {
+    expect(await app.page.evaluate(() => (window as unknown as { __svgRan?: number }).__svgRan)).toBeUndefined();
+  });
+});
+
+describe('an image wider than the GPU allows', () => {
+  it('is scaled down to fit, and says so', async () => {
+    await upload(app.page, files.wide);
+    await until(async () => (await state(app.page)).pattern === 'image-2', 'the wide image to be chosen');
+    expect((await notices(app.page)).join('\n')).toMatch(/9000×8, larger than this GPU allows \(8192\); it was scaled down/);
+  });
+});
+
+describe('drop and paste', () => {
+  const pngBase64 = pngBytes(16, 16, () => [20, 200, 60]).toString('base64');
+
+  async function deliver(page: Page, how: 'drop' | 'paste', name: string): Promise<void> {
+    await page.evaluate(
+      (data, kind, fileName) => {
+        const bytes = Uint8Array.from(atob(data), (c) => c.charCodeAt(0));
+        const transfer = new DataTransfer();
+        transfer.items.add(new File([bytes], fileName, { type: 'image/png' }));
+        if (kind === 'drop') {
+          document.body.dispatchEvent(new DragEvent('dragover', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+          document.body.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+        } else {
+          document.dispatchEvent(new ClipboardEvent('paste', { clipboardData: transfer, bubbles: true, cancelable: true }));
+        }
+      },
+      pngBase64,
+      how,
+      name,
+    );
+  }
+
+  it('takes an image dropped on the page', async () => {
+    await deliver(app.page, 'drop', 'dropped.png');
+    await until(async () => (await state(app.page)).pattern === 'image-3', 'the dropped image');
+    expect(await app.page.$$eval('#pattern option', (list) => list.map((o) => o.textContent))).toContain('dropped.png');
+  });
+
+  it('takes a pasted image', async () => {
+    await deliver(app.page, 'paste', 'pasted.png');
+    await until(async () => (await state(app.page)).pattern === 'image-4', 'the pasted image');
+    const image = await readCanvas(app.page);
+    expect(countColour(image, greenish)).toBeGreaterThan(1000);
+  });
+
+  it('caused no page or console errors', () => {
+    expect(app.problems).toEqual([]);
+    expect(readFileSync(files.good).length).toBeGreaterThan(0);
+  });
+});
