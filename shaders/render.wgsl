@@ -5,6 +5,8 @@
 
 override VIEW: u32 = 0u;
 override TEXTURED: bool = true;
+override SPECULAR: bool = true;
+override SHADOWS: bool = true;
 // Trace with the closed-form baseline instead of the robust solver.
 override CLASSIC_SOLVER: bool = false;
 
@@ -13,6 +15,7 @@ const VIEW_NORMAL: u32 = 1u;
 const VIEW_MASK: u32 = 2u;
 const VIEW_UV: u32 = 3u;
 const VIEW_DEPTH: u32 = 4u;
+const VIEW_SHADOW: u32 = 5u;
 
 fn traceTorus(ray: TraceRay) -> TorusHit {
   if (CLASSIC_SOLVER) {
@@ -43,13 +46,25 @@ fn fragmentMain(@builtin(position) fragCoord: vec4f) -> @location(0) vec4f {
   if (VIEW == VIEW_NORMAL) {
     return select(vec4f(0.0, 0.0, 0.0, 1.0), vec4f(0.5 * (frame.worldFromObject * normal) + 0.5, 1.0), hit.found);
   }
+  // Seen from inside the tube, light the side that faces the eye.
+  let facing = select(normal, -normal, dot(normal, ray.dir) > 0.0);
+  var lit = 1.0;
+  if (SHADOWS || VIEW == VIEW_SHADOW) {
+    lit = lightReaches(hitPos, facing, frame.lightInObject, frame.minorRadius);
+  }
+  if (VIEW == VIEW_SHADOW) {
+    let away = dot(facing, frame.lightInObject) <= 0.0;
+    let grey = select(select(0.25, 1.0, lit > 0.0), 0.5, away);
+    return select(vec4f(0.0, 0.0, 0.0, 1.0), vec4f(vec3f(grey), 1.0), hit.found);
+  }
   var albedo = frame.albedo;
   if (TEXTURED) {
     let uv = torusUv(torusAngles(hitPos));
     albedo = textureSampleLevel(patternTexture, patternSampler, uv * frame.textureRepeat, 0.0).rgb;
   }
-  // Seen from inside the tube, light the side that faces the eye.
-  let facing = select(normal, -normal, dot(normal, ray.dir) > 0.0);
-  let colour = encodeSrgb(shadeDiffuse(albedo, facing, frame.lightInObject, frame.ambient));
-  return vec4f(select(frame.background, colour, hit.found), 1.0);
+  var linear = shadeDiffuse(albedo, facing, frame.lightInObject, frame.ambient, lit);
+  if (SPECULAR) {
+    linear += vec3f(shadeSpecular(facing, frame.lightInObject, -ray.dir, frame.shininess, lit));
+  }
+  return vec4f(select(frame.background, encodeSrgb(linear), hit.found), 1.0);
 }

@@ -10,6 +10,7 @@ import render from '../../shaders/render.wgsl?raw';
 import shading from '../../shaders/shading.wgsl?raw';
 import solverBench from '../../shaders/solver-bench.wgsl?raw';
 import torusIntersect from '../../shaders/torus-intersect.wgsl?raw';
+import torusShadow from '../../shaders/torus-shadow.wgsl?raw';
 import torusSurface from '../../shaders/torus-surface.wgsl?raw';
 
 export interface ShaderPart {
@@ -37,6 +38,7 @@ export const RENDER_SHADER_PARTS: readonly ShaderPart[] = [
   part('torus-intersect.wgsl', torusIntersect),
   part('classic-torus.wgsl', classicTorus),
   part('torus-surface.wgsl', torusSurface),
+  part('torus-shadow.wgsl', torusShadow),
   part('shading.wgsl', shading),
   part('render.wgsl', render),
 ];

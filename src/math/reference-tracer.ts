@@ -116,3 +116,34 @@ export function renderReference(scene: ReferenceScene): ReferenceImage {
   }
   return { width, height, hit, ambiguous, normal, distance };
 }
+
+/** What the light does at a pixel, as the `shadow` view shows it. */
+export const Lighting = { Miss: 0, Lit: 1, FacingAway: 2, Shadowed: 3 } as const;
+
+/**
+ * The reference shadow mask: for each pixel's first hit, whether it faces the light (with the
+ * normal on the side the eye sees) and whether the torus blocks the light, by sphere tracing
+ * from 1e-7·r off the surface. `toLight` is the unit light direction in the torus frame.
+ */
+export function renderReferenceShadows(scene: ReferenceScene, toLight: Vec3): Uint8Array {
+  const rho = scene.minorRadius / scene.majorRadius;
+  const camera = referenceCamera(scene);
+  const out = new Uint8Array(scene.width * scene.height);
+  for (let j = 0; j < scene.height; j++) {
+    for (let i = 0; i < scene.width; i++) {
+      const ray = camera.ray(i, j);
+      const hit = sphereTrace(ray.origin, ray.dir, rho);
+      if (hit.t === null) continue;
+      const p = add(ray.origin, scale(ray.dir, hit.t));
+      const n = referenceNormal(p);
+      const facing = dot(n, ray.dir) > 0 ? scale(n, -1) : n;
+      if (dot(facing, toLight) <= 0) {
+        out[j * scene.width + i] = Lighting.FacingAway;
+        continue;
+      }
+      const blocked = sphereTrace(add(p, scale(facing, 1e-7 * rho)), toLight, rho);
+      out[j * scene.width + i] = blocked.t !== null || blocked.unresolved ? Lighting.Shadowed : Lighting.Lit;
+    }
+  }
+  return out;
+}

@@ -85,7 +85,7 @@ export function frameValues(state: SceneState, seconds: number, width: number, h
     eyeInObject: trace.eyeInObject,
     ambient: AMBIENT,
     lightInObject,
-    shininess: 0,
+    shininess: state.shininess,
     albedo: ALBEDO,
     worldFromObject: pose3,
     textureRepeat: textureRepeat(state.majorRadius, state.minorRadius),

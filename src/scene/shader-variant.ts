@@ -9,6 +9,8 @@ export interface ShaderVariant {
   readonly solver: Solver;
   readonly view: View;
   readonly textured: boolean;
+  readonly specular: boolean;
+  readonly shadows: boolean;
   /** Thin tube: evaluate F in its factored form (see shaders/torus-intersect.wgsl). */
   readonly factoredField: boolean;
 }
@@ -18,12 +20,15 @@ export function shaderVariant(state: SceneState): ShaderVariant {
     solver: state.solver,
     view: state.view,
     textured: state.texture && state.view === 'shaded',
+    specular: state.specular && state.view === 'shaded',
+    shadows: state.shadows && state.view === 'shaded',
     factoredField: state.minorRadius / state.majorRadius < FACTORED_FIELD_BELOW,
   };
 }
 
 export function variantKey(variant: ShaderVariant): string {
-  return `${variant.solver}/${variant.view}/${variant.textured ? 'textured' : 'plain'}/${variant.factoredField ? 'factored' : 'quartic'}`;
+  const on = (flag: boolean, name: string) => (flag ? `+${name}` : '');
+  return `${variant.solver}/${variant.view}${on(variant.textured, 'texture')}${on(variant.specular, 'specular')}${on(variant.shadows, 'shadows')}/${variant.factoredField ? 'factored' : 'quartic'}`;
 }
 
 /** Values of the `override` declarations in shaders/render.wgsl and torus-intersect.wgsl. */
@@ -32,6 +37,8 @@ export function overrideConstants(variant: ShaderVariant): Record<string, number
     CLASSIC_SOLVER: variant.solver === 'classic' ? 1 : 0,
     VIEW: VIEWS.indexOf(variant.view),
     TEXTURED: variant.textured ? 1 : 0,
+    SPECULAR: variant.specular ? 1 : 0,
+    SHADOWS: variant.shadows ? 1 : 0,
     FACTORED_FIELD: variant.factoredField ? 1 : 0,
   };
 }

@@ -3,7 +3,8 @@
 
 import type { Vec3 } from '../math/vec3';
 
-export const VIEWS = ['shaded', 'normal', 'mask', 'uv', 'depth'] as const;
+/** The contract's views, then `shadow`: lit 1, facing away 0.5, in the torus's shadow 0.25. */
+export const VIEWS = ['shaded', 'normal', 'mask', 'uv', 'depth', 'shadow'] as const;
 export const FILTERS = ['nearest', 'linear', 'trilinear', 'anisotropic'] as const;
 export const LIGHT_FRAMES = ['object', 'world'] as const;
 export const SOLVERS = ['robust', 'classic'] as const;
