@@ -59,8 +59,15 @@ fn fragmentMain(@builtin(position) fragCoord: vec4f) -> @location(0) vec4f {
   }
   var albedo = frame.albedo;
   if (TEXTURED) {
+    // Explicit gradients from ray differentials: no seam where u or v wraps, mip levels and
+    // anisotropy chosen from the true footprint of the pixel on the surface.
     let uv = torusUv(torusAngles(hitPos));
-    albedo = textureSampleLevel(patternTexture, patternSampler, uv * frame.textureRepeat, 0.0).rgb;
+    let differentials = primaryRayDifferentials(fragCoord.xy, frame.viewportSize, vec2f(frame.tanHalfFovX, frame.tanHalfFovY),
+                                                frame.cameraRight, frame.cameraUp, frame.cameraForward);
+    let distance = hit.t - ray.tMin;
+    let uvDx = torusUvChange(hitPos, surfaceStep(distance, ray.dir, differentials.dx, normal)) * frame.textureRepeat;
+    let uvDy = torusUvChange(hitPos, surfaceStep(distance, ray.dir, differentials.dy, normal)) * frame.textureRepeat;
+    albedo = textureSampleGrad(patternTexture, patternSampler, uv * frame.textureRepeat, uvDx, uvDy).rgb;
   }
   var linear = shadeDiffuse(albedo, facing, frame.lightInObject, frame.ambient, lit);
   if (SPECULAR) {

@@ -8,7 +8,8 @@ import { FrameTimer } from '../gpu/frame-timer';
 import { GpuUnavailableError, requestGpu, type GpuContext } from '../gpu/gpu-context';
 import { ShaderCompileError, assembleShader, compileShader, type ShaderPart } from '../gpu/shader-source';
 import { SolverBench, type SolverBenchResult } from '../gpu/solver-bench';
-import { fallbackTexture } from '../gpu/textures';
+import { MipmapGenerator } from '../gpu/mipmaps';
+import { PATTERN_FORMAT, fallbackTexture, type TextureUploader } from '../gpu/textures';
 import { TorusRenderer } from '../gpu/torus-renderer';
 import type { FrameValues } from '../scene/frame-uniforms';
 import type { PixelRect } from '../scene/screen-bound';
@@ -39,6 +40,7 @@ export class GpuScene {
     private readonly readback: CanvasReadback,
     /** Shown when a pattern cannot be loaded. */
     readonly fallback: GPUTexture,
+    private readonly mipmaps: MipmapGenerator,
   ) {}
 
   static async create(canvas: HTMLCanvasElement, first: ShaderVariant): Promise<GpuScene> {
@@ -55,7 +57,13 @@ export class GpuScene {
       usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
     });
     const timer = context.timestamps ? new FrameTimer(device) : null;
-    return new GpuScene(context, renderer, canvasContext, timer, new CanvasReadback(device), fallbackTexture(device));
+    const mipmaps = await MipmapGenerator.create(device, PATTERN_FORMAT);
+    return new GpuScene(context, renderer, canvasContext, timer, new CanvasReadback(device), fallbackTexture(device), mipmaps);
+  }
+
+  /** What pattern textures are uploaded with. */
+  get uploader(): TextureUploader {
+    return { device: this.device, mipmaps: this.mipmaps };
   }
 
   get device(): GPUDevice {

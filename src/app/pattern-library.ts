@@ -2,12 +2,12 @@
 // page, like any user image) and images the user adds. Textures are made on first use and kept.
 
 import { BUILT_IN_PATTERNS } from '../scene/state';
-import { TextureLoadError, loadTexture, textureFromBlob, type LoadedImage } from '../gpu/textures';
+import { TextureLoadError, loadTexture, textureFromBlob, type LoadedImage, type TextureUploader } from '../gpu/textures';
 
 export interface Pattern {
   readonly name: string;
   readonly label: string;
-  readonly load: (device: GPUDevice) => Promise<LoadedImage>;
+  readonly load: (uploader: TextureUploader) => Promise<LoadedImage>;
 }
 
 const BUILT_IN_URLS: Record<(typeof BUILT_IN_PATTERNS)[number], string> = {
@@ -25,7 +25,7 @@ export class PatternLibrary {
   private readonly patterns: Pattern[] = BUILT_IN_PATTERNS.map((name) => ({
     name,
     label: capitalised(name),
-    load: (device: GPUDevice) => loadTexture(device, BUILT_IN_URLS[name], `textures/${name}.png`),
+    load: (uploader: TextureUploader) => loadTexture(uploader, BUILT_IN_URLS[name], `textures/${name}.png`),
   }));
   private readonly textures = new Map<string, Promise<LoadedImage>>();
   private userCount = 0;
@@ -39,12 +39,12 @@ export class PatternLibrary {
   }
 
   /** The pattern's texture, loading it on first use; rejects with TextureLoadError. */
-  texture(device: GPUDevice, name: string): Promise<LoadedImage> {
+  texture(uploader: TextureUploader, name: string): Promise<LoadedImage> {
     let pending = this.textures.get(name);
     if (!pending) {
       const pattern = this.patterns.find((p) => p.name === name);
       if (!pattern) return Promise.reject(new TextureLoadError(`unknown pattern ${name}`));
-      pending = pattern.load(device);
+      pending = pattern.load(uploader);
       // A failed load is not cached, so choosing the pattern again retries it.
       pending.catch(() => this.textures.delete(name));
       this.textures.set(name, pending);
@@ -53,11 +53,11 @@ export class PatternLibrary {
   }
 
   /** Decodes a user's image; only an image that can be used joins the menu. */
-  async addImage(device: GPUDevice, blob: Blob, fileName: string): Promise<{ pattern: Pattern; image: LoadedImage }> {
+  async addImage(uploader: TextureUploader, blob: Blob, fileName: string): Promise<{ pattern: Pattern; image: LoadedImage }> {
     const label = fileName.length > MAX_LABEL ? `${fileName.slice(0, MAX_LABEL - 1)}…` : fileName || 'pasted image';
-    const image = await textureFromBlob(device, blob, label);
+    const image = await textureFromBlob(uploader, blob, label);
     this.userCount += 1;
-    const pattern: Pattern = { name: `image-${this.userCount}`, label, load: (d) => textureFromBlob(d, blob, label) };
+    const pattern: Pattern = { name: `image-${this.userCount}`, label, load: (u) => textureFromBlob(u, blob, label) };
     this.patterns.push(pattern);
     this.textures.set(pattern.name, Promise.resolve(image));
     return { pattern, image };

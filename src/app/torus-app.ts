@@ -117,7 +117,7 @@ export class TorusApp {
    */
   async addImage(image: Blob, fileName: string): Promise<string> {
     if (!this.gpu) throw new Error('The GPU is not ready.');
-    const { pattern } = await this.patterns.addImage(this.gpu.device, image, fileName);
+    const { pattern } = await this.patterns.addImage(this.gpu.uploader, image, fileName);
     for (const listener of this.listeners) listener(this.state);
     await this.set({ pattern: pattern.name });
     return pattern.name;
@@ -194,6 +194,7 @@ export class TorusApp {
         waits.push(this.gpu.renderer.preparePipeline(shaderVariant(next)));
       }
       if (next.pattern !== previous.pattern) waits.push(this.showPattern(next.pattern));
+      else if (next.filter !== previous.filter && this.texture) this.gpu.renderer.prepareTexture(this.texture, next.filter);
       if (next.size?.width !== previous.size?.width || next.size?.height !== previous.size?.height) {
         this.sizer?.apply(next.size);
       }
@@ -234,7 +235,7 @@ export class TorusApp {
     const request = ++this.textureRequest;
     let texture = gpu.fallback;
     try {
-      const image = await this.patterns.texture(gpu.device, name);
+      const image = await this.patterns.texture(gpu.uploader, name);
       if (image.downscaledFrom) {
         const { width, height } = image.downscaledFrom;
         this.notify(`The image was ${width}×${height}, larger than this GPU allows (${gpu.maxTextureSize}); it was scaled down to fit.`);
@@ -244,7 +245,7 @@ export class TorusApp {
       this.notify(`The ${name} pattern could not be loaded (${(error as Error).message}); showing a placeholder.`);
     }
     if (request !== this.textureRequest) return;
-    gpu.renderer.prepareTexture(texture);
+    gpu.renderer.prepareTexture(texture, this.state.filter);
     this.texture = texture;
   }
 

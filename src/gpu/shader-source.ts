@@ -6,6 +6,7 @@ import cameraRay from '../../shaders/camera-ray.wgsl?raw';
 import classicTorus from '../../shaders/classic-torus.wgsl?raw';
 import constantColour from '../../shaders/constant-colour.wgsl?raw';
 import fullscreen from '../../shaders/fullscreen.wgsl?raw';
+import mipmap from '../../shaders/mipmap.wgsl?raw';
 import render from '../../shaders/render.wgsl?raw';
 import shading from '../../shaders/shading.wgsl?raw';
 import solverBench from '../../shaders/solver-bench.wgsl?raw';
@@ -51,6 +52,9 @@ export const SOLVER_BENCH_SHADER_PARTS: readonly ShaderPart[] = [
   part('classic-torus.wgsl', classicTorus),
   part('solver-bench.wgsl', solverBench),
 ];
+
+/** Mip generation: a full-screen triangle averaging the level above. */
+export const MIPMAP_SHADER_PARTS: readonly ShaderPart[] = [part('bindings.wgsl', bindings), part('fullscreen.wgsl', fullscreen), part('mipmap.wgsl', mipmap)];
 
 /** The benchmark floor: a full-screen triangle of one colour. */
 export const FLOOR_SHADER_PARTS: readonly ShaderPart[] = [part('fullscreen.wgsl', fullscreen), part('constant-colour.wgsl', constantColour)];

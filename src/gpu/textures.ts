@@ -1,6 +1,8 @@
-// Pattern textures: images decoded by the browser and copied into sRGB textures, so the sampler
-// returns linear values and the file's colours reach the screen unchanged; plus the fallback
-// shown when an image cannot be had.
+// Pattern textures: images decoded by the browser and copied into sRGB textures with full mip
+// chains, so the sampler returns linear values and the file's colours reach the screen unchanged;
+// plus the fallback shown when an image cannot be had.
+
+import { mipLevelCount, type MipmapGenerator } from './mipmaps';
 
 export class TextureLoadError extends Error {
   constructor(message: string) {
@@ -11,14 +13,20 @@ export class TextureLoadError extends Error {
 
 export const PATTERN_FORMAT: GPUTextureFormat = 'rgba8unorm-srgb';
 
+/** What uploading an image needs: the device, and the mip generator for the rest of the chain. */
+export interface TextureUploader {
+  readonly device: GPUDevice;
+  readonly mipmaps: MipmapGenerator;
+}
+
 export interface LoadedImage {
   readonly texture: GPUTexture;
   /** Set when the image was larger than the device allows and was scaled down. */
   readonly downscaledFrom: { width: number; height: number } | null;
 }
 
-/** fetch → createImageBitmap → copyExternalImageToTexture. */
-export async function loadTexture(device: GPUDevice, url: string, label = url): Promise<LoadedImage> {
+/** fetch → createImageBitmap → copyExternalImageToTexture, then the mip chain. */
+export async function loadTexture(uploader: TextureUploader, url: string, label = url): Promise<LoadedImage> {
   let response: Response;
   try {
     response = await fetch(url);
@@ -26,14 +34,15 @@ export async function loadTexture(device: GPUDevice, url: string, label = url): 
     throw new TextureLoadError(`could not fetch ${label}: ${String(error)}`);
   }
   if (!response.ok) throw new TextureLoadError(`could not fetch ${label}: HTTP ${response.status}`);
-  return textureFromBlob(device, await response.blob(), label);
+  return textureFromBlob(uploader, await response.blob(), label);
 }
 
 /** Files above this are refused before decoding: they would not fit a texture anyway. */
 export const MAX_IMAGE_BYTES = 64 * 1024 * 1024;
 
-/** Decodes `blob` and uploads it, scaled down to fit `maxTextureDimension2D` if need be. */
-export async function textureFromBlob(device: GPUDevice, blob: Blob, label: string): Promise<LoadedImage> {
+/** Decodes `blob` and uploads it with its mip chain, scaled down to fit `maxTextureDimension2D` if need be. */
+export async function textureFromBlob(uploader: TextureUploader, blob: Blob, label: string): Promise<LoadedImage> {
+  const { device } = uploader;
   if (blob.size === 0) throw new TextureLoadError(`${label} is empty`);
   if (blob.size > MAX_IMAGE_BYTES) throw new TextureLoadError(`${label} is larger than ${MAX_IMAGE_BYTES / 1024 / 1024} MB`);
   let bitmap: ImageBitmap;
@@ -60,10 +69,12 @@ export async function textureFromBlob(device: GPUDevice, blob: Blob, label: stri
     label: `PatternTexture(${label})`,
     size: [bitmap.width, bitmap.height],
     format: PATTERN_FORMAT,
+    mipLevelCount: mipLevelCount(bitmap.width, bitmap.height),
     usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | GPUTextureUsage.RENDER_ATTACHMENT,
   });
   device.queue.copyExternalImageToTexture({ source: bitmap }, { texture }, [bitmap.width, bitmap.height]);
   bitmap.close();
+  uploader.mipmaps.generate(texture);
   return { texture, downscaledFrom };
 }
 

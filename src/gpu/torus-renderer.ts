@@ -4,6 +4,7 @@
 
 import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
 import type { FramePlan } from '../scene/frame-values';
+import type { Filter } from '../scene/state';
 import type { PixelRect } from '../scene/screen-bound';
 import { overrideConstants, variantKey, type ShaderVariant } from '../scene/shader-variant';
 import { RENDER_SHADER_PARTS, assembleShader, compileShader } from './shader-source';
@@ -11,12 +12,12 @@ import { RENDER_SHADER_PARTS, assembleShader, compileShader } from './shader-sou
 export class TorusRenderer {
   private readonly uniformBuffer: GPUBuffer;
   private readonly uniformData = new ArrayBuffer(FRAME_SIZE);
-  private readonly sampler: GPUSampler;
+  private readonly samplers: Record<Filter, GPUSampler>;
   private readonly layout: GPUBindGroupLayout;
   private readonly pipelineLayout: GPUPipelineLayout;
   private readonly pipelines = new Map<string, Promise<GPURenderPipeline>>();
   private readonly ready = new Map<string, GPURenderPipeline>();
-  private readonly bindGroups = new WeakMap<GPUTexture, GPUBindGroup>();
+  private readonly bindGroups = new WeakMap<GPUTexture, Map<Filter, GPUBindGroup>>();
 
   private constructor(
     private readonly device: GPUDevice,
@@ -28,14 +29,7 @@ export class TorusRenderer {
       size: FRAME_SIZE,
       usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST,
     });
-    // The seed's sampler: repeat addressing so the whole-number repeats tile, nearest filtering.
-    this.sampler = device.createSampler({
-      label: 'TorusRenderer.sampler',
-      addressModeU: 'repeat',
-      addressModeV: 'repeat',
-      magFilter: 'nearest',
-      minFilter: 'nearest',
-    });
+    this.samplers = createSamplers(device);
     this.layout = device.createBindGroupLayout({
       label: 'TorusRenderer.bindGroupLayout',
       entries: [
@@ -87,27 +81,32 @@ export class TorusRenderer {
     return this.ready.has(variantKey(variant));
   }
 
-  /** Created when a texture is first shown, then reused. */
-  private bindGroup(texture: GPUTexture): GPUBindGroup {
-    let group = this.bindGroups.get(texture);
+  /** Created when a texture is first shown with a filter, then reused. */
+  private bindGroup(texture: GPUTexture, filter: Filter): GPUBindGroup {
+    let groups = this.bindGroups.get(texture);
+    if (!groups) {
+      groups = new Map();
+      this.bindGroups.set(texture, groups);
+    }
+    let group = groups.get(filter);
     if (!group) {
       group = this.device.createBindGroup({
-        label: `TorusRenderer.bindGroup(${texture.label})`,
+        label: `TorusRenderer.bindGroup(${texture.label}, ${filter})`,
         layout: this.layout,
         entries: [
           { binding: 0, resource: { buffer: this.uniformBuffer } },
           { binding: 1, resource: texture.createView() },
-          { binding: 2, resource: this.sampler },
+          { binding: 2, resource: this.samplers[filter] },
         ],
       });
-      this.bindGroups.set(texture, group);
+      groups.set(filter, group);
     }
     return group;
   }
 
-  /** Makes the bind group for `texture` ahead of the frames that show it. */
-  prepareTexture(texture: GPUTexture): void {
-    this.bindGroup(texture);
+  /** Makes the bind group for `texture` and `filter` ahead of the frames that show them. */
+  prepareTexture(texture: GPUTexture, filter: Filter): void {
+    this.bindGroup(texture, filter);
   }
 
   /**
@@ -134,12 +133,34 @@ export class TorusRenderer {
     const { x, y, width, height } = options.within ? intersect(plan.rect, options.within) : plan.rect;
     if (width > 0 && height > 0) {
       pass.setPipeline(pipeline);
-      pass.setBindGroup(0, this.bindGroup(texture));
+      pass.setBindGroup(0, this.bindGroup(texture, plan.filter));
       pass.setScissorRect(x, y, width, height);
       pass.draw(3);
     }
     pass.end();
   }
+}
+
+/**
+ * One sampler per filter mode, all with repeat addressing so the whole-number repeats tile:
+ * `nearest` (the seed's) and `linear` read level 0 only; `trilinear` blends mip levels;
+ * `anisotropic` adds up to 16 samples along the footprint's long axis.
+ */
+function createSamplers(device: GPUDevice): Record<Filter, GPUSampler> {
+  const base: GPUSamplerDescriptor = { addressModeU: 'repeat', addressModeV: 'repeat' };
+  return {
+    nearest: device.createSampler({ ...base, label: 'TorusRenderer.sampler(nearest)', magFilter: 'nearest', minFilter: 'nearest', lodMaxClamp: 0 }),
+    linear: device.createSampler({ ...base, label: 'TorusRenderer.sampler(linear)', magFilter: 'linear', minFilter: 'linear', lodMaxClamp: 0 }),
+    trilinear: device.createSampler({ ...base, label: 'TorusRenderer.sampler(trilinear)', magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear' }),
+    anisotropic: device.createSampler({
+      ...base,
+      label: 'TorusRenderer.sampler(anisotropic)',
+      magFilter: 'linear',
+      minFilter: 'linear',
+      mipmapFilter: 'linear',
+      maxAnisotropy: 16,
+    }),
+  };
 }
 
 function intersect(a: PixelRect, b: PixelRect): PixelRect {

@@ -9,7 +9,7 @@ import { ALBEDO, AMBIENT, BACKGROUND, textureRepeat } from './look';
 import { encodeSrgbColour } from './colour';
 import { torusScreenRect, type PixelRect } from './screen-bound';
 import { shaderVariant, type ShaderVariant } from './shader-variant';
-import { DEFAULT_VIEW_DIRECTION, poseAt, type SceneState } from './state';
+import { DEFAULT_VIEW_DIRECTION, poseAt, type Filter, type SceneState } from './state';
 
 /** The camera position: the state's, or the fitted default view for this aspect. */
 export function resolveEye(state: SceneState, aspect: number): Vec3 {
@@ -34,6 +34,7 @@ export interface FramePlan {
   readonly rect: PixelRect;
   /** What a miss writes in this view (RGBA, as stored). */
   readonly clear: readonly [number, number, number, number];
+  readonly filter: Filter;
 }
 
 export function framePlan(state: SceneState, seconds: number, width: number, height: number): FramePlan {
@@ -50,7 +51,7 @@ export function framePlan(state: SceneState, seconds: number, width: number, hei
     width,
     height,
   );
-  return { values, variant: shaderVariant(state), rect, clear: missColour(state) };
+  return { values, variant: shaderVariant(state), rect, clear: missColour(state), filter: state.filter };
 }
 
 /** The stored colour of a pixel whose ray misses, per view (see the scene contract). */

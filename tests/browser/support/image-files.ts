@@ -30,6 +30,12 @@ function write(name: string, bytes: Buffer | string): string {
   return path;
 }
 
+/** Smooth colour waves, periodic over the image: no edge anywhere, least of all at the wrap lines. */
+export const smoothWaves = (x: number, y: number): [number, number, number] => {
+  const wave = (a: number) => Math.round(255 * (0.5 + 0.35 * Math.sin(2 * Math.PI * a)));
+  return [wave((2 * x) / 256), wave((3 * y) / 256 + 0.1), wave((x + y) / 256 + 0.3)];
+};
+
 export function imageFixtures() {
   const good = pngBytes(128, 64, stripes);
   return {
@@ -41,5 +47,6 @@ export function imageFixtures() {
     tiff: write('scan.tiff', Buffer.concat([Buffer.from('II*\0'), Buffer.alloc(64, 7)])),
     svg: write('script.svg', '<svg xmlns="http://www.w3.org/2000/svg" width="64" height="64"><script>window.__svgRan = 1</script><rect width="64" height="64" fill="red"/></svg>'),
     wide: write('wide.png', pngBytes(9000, 8, stripes)),
+    smooth: write('smooth-waves.png', pngBytes(256, 256, smoothWaves)),
   };
 }

@@ -3,9 +3,16 @@
 
 import { readdirSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { FLOOR_SHADER_PARTS, RENDER_SHADER_PARTS, SOLVER_BENCH_SHADER_PARTS, assembleShader, describeCompilation } from '../../../src/gpu/shader-source';
+import {
+  FLOOR_SHADER_PARTS,
+  MIPMAP_SHADER_PARTS,
+  RENDER_SHADER_PARTS,
+  SOLVER_BENCH_SHADER_PARTS,
+  assembleShader,
+  describeCompilation,
+} from '../../../src/gpu/shader-source';
 
-const PROGRAMS = [RENDER_SHADER_PARTS, FLOOR_SHADER_PARTS, SOLVER_BENCH_SHADER_PARTS];
+const PROGRAMS = [RENDER_SHADER_PARTS, FLOOR_SHADER_PARTS, SOLVER_BENCH_SHADER_PARTS, MIPMAP_SHADER_PARTS];
 
 describe('assembleShader', () => {
   const shader = assembleShader([

@@ -3,7 +3,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { FLOAT32, FLOAT64 } from '../../../src/math/arithmetic';
-import { torusAngles, torusPoint, torusUv } from '../../../src/math/torus-angles';
+import { torusAngles, torusPoint, torusUv, torusUvChange } from '../../../src/math/torus-angles';
 import { referenceNormal } from '../../../src/math/reference-tracer';
 import { torusNormal } from '../../../src/math/torus-intersect';
 import { angleDegrees } from '../../../src/math/vec3';
@@ -62,6 +62,31 @@ describe('torus angles', () => {
       expect(angleDegrees(referenceNormal(p), exact)).toBeLessThan(1e-9);
       const p32 = p.map(Math.fround) as unknown as [number, number, number];
       expect(angleDegrees(torusNormal(p32, FLOAT32), exact)).toBeLessThan(0.01);
+    }
+  });
+});
+
+describe('torus uv derivatives', () => {
+  it('match central differences of the angles, also across the wrap lines', () => {
+    const random = seededRandom(13);
+    for (let k = 0; k < 2000; k++) {
+      const rho = logUniform(random, 0.002, 0.95);
+      // A quarter of the points sit on a wrap line (phi = 0 or theta = 0), where u or v jumps.
+      const onSeam = random() < 0.25;
+      const phi = onSeam && random() < 0.5 ? 0 : uniform(random, -Math.PI, Math.PI);
+      const theta = onSeam && phi !== 0 ? 0 : uniform(random, -Math.PI, Math.PI);
+      const p = torusPoint(phi, theta, rho);
+      const step = 1e-6 * rho;
+      const direction: [number, number, number] = [uniform(random, -1, 1), uniform(random, -1, 1), uniform(random, -1, 1)];
+      const dp = direction.map((c) => c * step) as unknown as [number, number, number];
+      const plus = torusAngles([p[0] + dp[0], p[1] + dp[1], p[2] + dp[2]], FLOAT64);
+      const minus = torusAngles([p[0] - dp[0], p[1] - dp[1], p[2] - dp[2]], FLOAT64);
+      const wrap = (a: number) => Math.atan2(Math.sin(a), Math.cos(a));
+      const numeric = [wrap(plus[0] - minus[0]) / (4 * Math.PI), wrap(plus[1] - minus[1]) / (4 * Math.PI)];
+      const analytic = torusUvChange(p, dp, FLOAT64);
+      const scale = Math.max(Math.abs(numeric[0] ?? 0), Math.abs(numeric[1] ?? 0), 1e-12);
+      expect(Math.abs(analytic[0] - (numeric[0] ?? 0)) / scale).toBeLessThan(1e-4);
+      expect(Math.abs(analytic[1] - (numeric[1] ?? 0)) / scale).toBeLessThan(1e-4);
     }
   });
 });
