@@ -20,11 +20,37 @@ struct Frame {
   textureRepeat: vec2f,    // whole repeat counts along u and v
   viewportSize: vec2f,     // drawing buffer in pixels
   background: vec3f,       // sRGB-encoded, exactly what a miss writes (and the pass clears to)
+  backgroundLinear: vec3f, // the same in linear light, for averaging samples
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var patternTexture: texture_2d<f32>;
 @group(0) @binding(2) var patternSampler: sampler;
 
+// Anti-aliasing. The edge pass (shaders/aa-edges.wgsl) reads each pixel's distance (-1 for a
+// miss) and appends the 2×2 blocks holding edge pixels to a list, whose head is the indirect draw
+// of the supersampling pass: 6 vertices (a square, two triangles) per listed block, all in a
+// single draw of vertexCount = 6 · blocks.
+struct EdgeList {
+  vertexCount: u32,
+  instanceCount: u32,
+  firstVertex: u32,
+  firstInstance: u32,
+  pixels: array<u32>,      // first pixel of a 2×2 block: x | y << 16
+}
+
+struct EdgeListWriter {
+  vertexCount: atomic<u32>,
+  instanceCount: u32,
+  firstVertex: u32,
+  firstInstance: u32,
+  pixels: array<u32>,
+}
+
+@group(1) @binding(0) var<storage, read> edgeList: EdgeList;
+@group(2) @binding(0) var primaryDistance: texture_2d<f32>;
+@group(2) @binding(1) var<storage, read_write> edgeListWriter: EdgeListWriter;
+@group(2) @binding(2) var<uniform> edgeBox: vec4u;  // x, y, width, height of the traced box
+
 // Solver benchmark only (shaders/solver-bench.wgsl): one result per ray.
-@group(1) @binding(0) var<storage, read_write> benchDistances: array<f32>;
+@group(1) @binding(2) var<storage, read_write> benchDistances: array<f32>;

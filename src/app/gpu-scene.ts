@@ -10,6 +10,7 @@ import { ShaderCompileError, assembleShader, compileShader, type ShaderPart } fr
 import { SolverBench, type SolverBenchResult } from '../gpu/solver-bench';
 import { MipmapGenerator } from '../gpu/mipmaps';
 import { PATTERN_FORMAT, fallbackTexture, type TextureUploader } from '../gpu/textures';
+import type { AntialiasTargets } from '../gpu/edge-pass';
 import { TorusRenderer } from '../gpu/torus-renderer';
 import type { FrameValues } from '../scene/frame-uniforms';
 import type { PixelRect } from '../scene/screen-bound';
@@ -23,7 +24,12 @@ export interface FrameResult {
   readonly pixels: Pixels | null;
 }
 
-export type EncodePass = (encoder: GPUCommandEncoder, target: GPUTextureView, timestamps: GPURenderPassTimestampWrites | undefined) => void;
+export type EncodePass = (
+  encoder: GPUCommandEncoder,
+  target: GPUTextureView,
+  timestamps: GPURenderPassTimestampWrites | undefined,
+  targets: AntialiasTargets,
+) => void;
 
 /** Rows per export tile: small enough to report progress, large enough to stay efficient. */
 const EXPORT_TILE_ROWS = 256;
@@ -31,6 +37,8 @@ const EXPORT_TILE_ROWS = 256;
 export class GpuScene {
   private floor: Promise<FloorRenderer> | null = null;
   private solverBench: Promise<SolverBench> | null = null;
+  /** Distance and stencil targets of the canvas's size, remade only when that size changes. */
+  private canvasTargets: AntialiasTargets | null = null;
 
   private constructor(
     readonly context: GpuContext,
@@ -81,7 +89,11 @@ export class GpuScene {
     const target = this.canvasContext.getCurrentTexture();
     const encoder = device.createCommandEncoder({ label: 'GpuScene.frame' });
     const timestamps = options.timed ? this.timer?.passTimestamps() : undefined;
-    encodePass(encoder, target.createView(), timestamps);
+    if (!this.canvasTargets || this.canvasTargets.width !== target.width || this.canvasTargets.height !== target.height) {
+      this.canvasTargets?.destroy();
+      this.canvasTargets = this.renderer.createTargets(target.width, target.height);
+    }
+    encodePass(encoder, target.createView(), timestamps, this.canvasTargets);
     const timed = timestamps ? (this.timer?.resolve(encoder) ?? false) : false;
     if (options.readPixels) this.readback.copy(encoder, target);
     const submittedAt = performance.now();
@@ -124,7 +136,7 @@ export class GpuScene {
   async renderOffscreen(
     width: number,
     height: number,
-    encodeTile: (encoder: GPUCommandEncoder, target: GPUTextureView, band: PixelRect, first: boolean) => void,
+    encodeTile: (encoder: GPUCommandEncoder, target: GPUTextureView, band: PixelRect, first: boolean, targets: AntialiasTargets) => void,
     onProgress: (fraction: number) => void,
   ): Promise<Pixels> {
     const texture = this.device.createTexture({
@@ -134,21 +146,25 @@ export class GpuScene {
       usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
     });
     const readback = new CanvasReadback(this.device);
+    const targets = this.renderer.createTargets(width, height);
     try {
       const view = texture.createView();
       for (let y = 0; y < height; y += EXPORT_TILE_ROWS) {
         const encoder = this.device.createCommandEncoder({ label: 'GpuScene.exportTile' });
-        const band = { x: 0, y, width, height: Math.min(EXPORT_TILE_ROWS, height - y) };
-        encodeTile(encoder, view, band, y === 0);
-        if (y + band.height >= height) readback.copy(encoder, texture);
+        // Each band reaches a row into its neighbours, so its edge pixels see every neighbour.
+        const top = Math.max(0, y - 1);
+        const band = { x: 0, y: top, width, height: Math.min(height, y + EXPORT_TILE_ROWS + 1) - top };
+        encodeTile(encoder, view, band, y === 0, targets);
+        if (y + EXPORT_TILE_ROWS >= height) readback.copy(encoder, texture);
         this.device.queue.submit([encoder.finish()]);
         await this.device.queue.onSubmittedWorkDone();
-        onProgress(Math.min(1, (y + band.height) / height));
+        onProgress(Math.min(1, (y + EXPORT_TILE_ROWS) / height));
       }
       return await readback.read(this.context.canvasFormat);
     } finally {
       texture.destroy();
       readback.destroy();
+      targets.destroy();
     }
   }
 }

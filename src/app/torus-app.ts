@@ -148,7 +148,7 @@ export class TorusApp {
       return gpu.renderOffscreen(
         width,
         height,
-        (encoder, target, band, first) => gpu.renderer.encode(encoder, target, plan, texture, { keep: !first, within: band }),
+        (encoder, target, band, first, targets) => gpu.renderer.encode(encoder, target, plan, texture, { keep: !first, within: band, targets }),
         onProgress,
       );
     });
@@ -272,7 +272,7 @@ export class TorusApp {
     if (!texture) throw new Error('The renderer is not ready.');
     const plan = framePlan(this.state, this.clock.seconds(), this.canvas.width, this.canvas.height);
     this.submittedFrames += 1;
-    return gpu.submit((encoder, target, timestampWrites) => gpu.renderer.encode(encoder, target, plan, texture, { timestampWrites }), {
+    return gpu.submit((encoder, target, timestampWrites, targets) => gpu.renderer.encode(encoder, target, plan, texture, { timestampWrites, targets }), {
       readPixels,
       // Frames of the animation loop are timed only for the frame-time display.
       timed: asked || this.state.stats,

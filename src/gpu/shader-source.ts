@@ -1,6 +1,8 @@
 // WGSL assembly: the shader files are concatenated in dependency order (WGSL has no includes),
 // and compiler messages are mapped back to the file and line they came from.
 
+import aaEdges from '../../shaders/aa-edges.wgsl?raw';
+import aaQuads from '../../shaders/aa-quads.wgsl?raw';
 import bindings from '../../shaders/bindings.wgsl?raw';
 import cameraRay from '../../shaders/camera-ray.wgsl?raw';
 import classicTorus from '../../shaders/classic-torus.wgsl?raw';
@@ -35,6 +37,7 @@ const part = (file: string, code: string): ShaderPart => ({ file: `shaders/${fil
 export const RENDER_SHADER_PARTS: readonly ShaderPart[] = [
   part('bindings.wgsl', bindings),
   part('fullscreen.wgsl', fullscreen),
+  part('aa-quads.wgsl', aaQuads),
   part('camera-ray.wgsl', cameraRay),
   part('torus-intersect.wgsl', torusIntersect),
   part('classic-torus.wgsl', classicTorus),
@@ -52,6 +55,9 @@ export const SOLVER_BENCH_SHADER_PARTS: readonly ShaderPart[] = [
   part('classic-torus.wgsl', classicTorus),
   part('solver-bench.wgsl', solverBench),
 ];
+
+/** Anti-aliasing edge pass: lists the edge pixels for the supersampling pass. */
+export const EDGE_SHADER_PARTS: readonly ShaderPart[] = [part('bindings.wgsl', bindings), part('aa-edges.wgsl', aaEdges)];
 
 /** Mip generation: a full-screen triangle averaging the level above. */
 export const MIPMAP_SHADER_PARTS: readonly ShaderPart[] = [part('bindings.wgsl', bindings), part('fullscreen.wgsl', fullscreen), part('mipmap.wgsl', mipmap)];

@@ -1,84 +1,136 @@
-// The torus pass: one full-screen triangle whose fragment shader ray-traces the torus. Builds its
-// pipelines, uniform buffer, sampler and bind-group layout once; a frame writes the uniforms and
-// encodes one render pass.
+// The torus pass: a full-screen triangle whose fragment shader ray-traces the torus, scissored to
+// the torus's screen bound; with anti-aliasing, an edge pass lists the edge pixels and a
+// supersampling pass traces them again.
+// Builds its uniform buffer, samplers and bind-group layout once; a frame writes the uniforms and
+// encodes one to three passes.
 
 import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
 import type { FramePlan } from '../scene/frame-values';
-import type { Filter } from '../scene/state';
 import type { PixelRect } from '../scene/screen-bound';
-import { overrideConstants, variantKey, type ShaderVariant } from '../scene/shader-variant';
+import type { ShaderVariant } from '../scene/shader-variant';
+import type { Filter } from '../scene/state';
+import { AntialiasTargets, EdgePass } from './edge-pass';
 import { RENDER_SHADER_PARTS, assembleShader, compileShader } from './shader-source';
+import { TorusPipelines } from './torus-pipelines';
+
+export interface EncodeOptions {
+  readonly timestampWrites?: GPURenderPassTimestampWrites | undefined;
+  /** Keep what the target holds outside the traced box (tiled exports) instead of clearing it. */
+  readonly keep?: boolean;
+  /** Trace only inside this box as well. */
+  readonly within?: PixelRect;
+  /** Distance target and edge list of the picture's size; needed when the plan anti-aliases. */
+  readonly targets?: AntialiasTargets;
+}
 
 export class TorusRenderer {
   private readonly uniformBuffer: GPUBuffer;
   private readonly uniformData = new ArrayBuffer(FRAME_SIZE);
   private readonly samplers: Record<Filter, GPUSampler>;
   private readonly layout: GPUBindGroupLayout;
-  private readonly pipelineLayout: GPUPipelineLayout;
-  private readonly pipelines = new Map<string, Promise<GPURenderPipeline>>();
-  private readonly ready = new Map<string, GPURenderPipeline>();
   private readonly bindGroups = new WeakMap<GPUTexture, Map<Filter, GPUBindGroup>>();
 
   private constructor(
     private readonly device: GPUDevice,
-    private readonly format: GPUTextureFormat,
-    private readonly module: GPUShaderModule,
+    private readonly pipelines: TorusPipelines,
+    private readonly edges: EdgePass,
+    layout: GPUBindGroupLayout,
   ) {
-    this.uniformBuffer = device.createBuffer({
-      label: 'TorusRenderer.uniforms',
-      size: FRAME_SIZE,
-      usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST,
-    });
+    this.layout = layout;
+    this.uniformBuffer = device.createBuffer({ label: 'TorusRenderer.uniforms', size: FRAME_SIZE, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.samplers = createSamplers(device);
-    this.layout = device.createBindGroupLayout({
+  }
+
+  /** Compiles the shaders and the pipelines of `first`; throws ShaderCompileError with file and line. */
+  static async create(device: GPUDevice, format: GPUTextureFormat, first: ShaderVariant): Promise<TorusRenderer> {
+    const module = await compileShader(device, 'TorusRenderer.shader', assembleShader(RENDER_SHADER_PARTS));
+    const layout = device.createBindGroupLayout({
       label: 'TorusRenderer.bindGroupLayout',
       entries: [
-        { binding: 0, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
+        { binding: 0, visibility: GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
         { binding: 1, visibility: GPUShaderStage.FRAGMENT, texture: { sampleType: 'float' } },
         { binding: 2, visibility: GPUShaderStage.FRAGMENT, sampler: { type: 'filtering' } },
       ],
     });
-    this.pipelineLayout = device.createPipelineLayout({ label: 'TorusRenderer.pipelineLayout', bindGroupLayouts: [this.layout] });
-  }
-
-  /** Compiles the shader and the pipeline of `first`; throws ShaderCompileError with file and line. */
-  static async create(device: GPUDevice, format: GPUTextureFormat, first: ShaderVariant): Promise<TorusRenderer> {
-    const module = await compileShader(device, 'TorusRenderer.shader', assembleShader(RENDER_SHADER_PARTS));
-    const renderer = new TorusRenderer(device, format, module);
+    const quadLayout = device.createBindGroupLayout({
+      label: 'TorusRenderer.edgeListLayout',
+      entries: [{ binding: 0, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } }],
+    });
+    const pipelineLayout = device.createPipelineLayout({ label: 'TorusRenderer.pipelineLayout', bindGroupLayouts: [layout] });
+    const supersampledLayout = device.createPipelineLayout({ label: 'TorusRenderer.supersampledLayout', bindGroupLayouts: [layout, quadLayout] });
+    const pipelines = new TorusPipelines(device, format, module, pipelineLayout, supersampledLayout);
+    const renderer = new TorusRenderer(device, pipelines, await EdgePass.create(device, quadLayout), layout);
     await renderer.preparePipeline(first);
     return renderer;
   }
 
-  /** Builds the pipeline of `variant` once; frames can use it when this resolves. */
-  preparePipeline(variant: ShaderVariant): Promise<GPURenderPipeline> {
-    const key = variantKey(variant);
-    let pending = this.pipelines.get(key);
-    if (!pending) {
-      pending = this.device
-        .createRenderPipelineAsync({
-          label: `TorusRenderer.pipeline(${key})`,
-          layout: this.pipelineLayout,
-          vertex: { module: this.module, entryPoint: 'fullscreenVertex' },
-          fragment: {
-            module: this.module,
-            entryPoint: 'fragmentMain',
-            targets: [{ format: this.format }],
-            constants: overrideConstants(variant),
-          },
-          primitive: { topology: 'triangle-list' },
-        })
-        .then((pipeline) => {
-          this.ready.set(key, pipeline);
-          return pipeline;
-        });
-      pending.catch(() => this.pipelines.delete(key));
-      this.pipelines.set(key, pending);
-    }
-    return pending;
+  /** Builds the pipelines of `variant` once; frames can use them when this resolves. */
+  async preparePipeline(variant: ShaderVariant): Promise<void> {
+    await this.pipelines.prepare(variant);
   }
 
   isReady(variant: ShaderVariant): boolean {
-    return this.ready.has(variantKey(variant));
+    return this.pipelines.get(variant) !== undefined;
+  }
+
+  /** Distance target and edge list for anti-aliased pictures of this size. */
+  createTargets(width: number, height: number): AntialiasTargets {
+    return this.edges.createTargets(width, height);
+  }
+
+  /** Makes the bind group for `texture` and `filter` ahead of the frames that show them. */
+  prepareTexture(texture: GPUTexture, filter: Filter): void {
+    this.bindGroup(texture, filter);
+  }
+
+  /**
+   * The passes of `plan`: the target cleared to the miss colour (unless `keep`), rays traced
+   * inside `plan.rect` ∩ `within`; with anti-aliasing, edges marked and traced again.
+   */
+  encode(encoder: GPUCommandEncoder, target: GPUTextureView, plan: FramePlan, texture: GPUTexture, options: EncodeOptions = {}): void {
+    const pipelines = this.pipelines.get(plan.variant);
+    if (!pipelines) throw new Error('TorusRenderer: the pipelines of this frame are not ready');
+    const targets = plan.variant.aa ? options.targets : undefined;
+    if (plan.variant.aa && !targets) throw new Error('TorusRenderer: anti-aliasing needs its distance target and edge list');
+    writeFrameUniforms(this.uniformData, plan.values);
+    this.device.queue.writeBuffer(this.uniformBuffer, 0, this.uniformData);
+    const box = options.within ? intersect(plan.rect, options.within) : plan.rect;
+    const traced = box.width > 0 && box.height > 0;
+    const timestamps = options.timestampWrites;
+    const [r, g, b, a] = plan.clear;
+    const colour: GPURenderPassColorAttachment = { view: target, loadOp: options.keep ? 'load' : 'clear', storeOp: 'store', clearValue: { r, g, b, a } };
+    const distance: GPURenderPassColorAttachment[] = targets
+      ? [{ view: targets.distanceView, loadOp: options.keep ? 'load' : 'clear', storeOp: 'store', clearValue: { r: -1, g: 0, b: 0, a: 0 } }]
+      : [];
+    const group = this.bindGroup(texture, plan.filter);
+    const antialiased = targets && pipelines.supersampled && traced;
+    const primary = encoder.beginRenderPass({
+      label: 'TorusRenderer.primary',
+      colorAttachments: [colour, ...distance],
+      ...(timestamps
+        ? { timestampWrites: { querySet: timestamps.querySet, beginningOfPassWriteIndex: timestamps.beginningOfPassWriteIndex, ...(antialiased ? {} : { endOfPassWriteIndex: timestamps.endOfPassWriteIndex }) } }
+        : {}),
+    });
+    if (traced) {
+      primary.setPipeline(pipelines.primary);
+      primary.setBindGroup(0, group);
+      primary.setScissorRect(box.x, box.y, box.width, box.height);
+      primary.draw(3);
+    }
+    primary.end();
+    if (!antialiased || !targets || !pipelines.supersampled) return;
+    targets.prepare(box);
+    this.edges.encode(encoder, targets, box);
+    const supersampled = encoder.beginRenderPass({
+      label: 'TorusRenderer.supersampled',
+      colorAttachments: [{ view: target, loadOp: 'load', storeOp: 'store' }],
+      ...(timestamps ? { timestampWrites: { querySet: timestamps.querySet, endOfPassWriteIndex: timestamps.endOfPassWriteIndex } } : {}),
+    });
+    supersampled.setPipeline(pipelines.supersampled);
+    supersampled.setBindGroup(0, group);
+    supersampled.setBindGroup(1, targets.quadGroup);
+    supersampled.drawIndirect(targets.list, 0);
+    supersampled.end();
   }
 
   /** Created when a texture is first shown with a filter, then reused. */
@@ -102,42 +154,6 @@ export class TorusRenderer {
       groups.set(filter, group);
     }
     return group;
-  }
-
-  /** Makes the bind group for `texture` and `filter` ahead of the frames that show them. */
-  prepareTexture(texture: GPUTexture, filter: Filter): void {
-    this.bindGroup(texture, filter);
-  }
-
-  /**
-   * The pass of `plan`: cleared to the miss colour (unless `keep`, which keeps what the target
-   * holds, for tiled exports), rays traced only inside `plan.rect` ∩ `within`.
-   */
-  encode(
-    encoder: GPUCommandEncoder,
-    target: GPUTextureView,
-    plan: FramePlan,
-    texture: GPUTexture,
-    options: { timestampWrites?: GPURenderPassTimestampWrites | undefined; keep?: boolean; within?: PixelRect } = {},
-  ): void {
-    const pipeline = this.ready.get(variantKey(plan.variant));
-    if (!pipeline) throw new Error(`TorusRenderer: the pipeline ${variantKey(plan.variant)} is not ready`);
-    writeFrameUniforms(this.uniformData, plan.values);
-    this.device.queue.writeBuffer(this.uniformBuffer, 0, this.uniformData);
-    const [r, g, b, a] = plan.clear;
-    const pass = encoder.beginRenderPass({
-      label: 'TorusRenderer.pass',
-      colorAttachments: [{ view: target, loadOp: options.keep ? 'load' : 'clear', storeOp: 'store', clearValue: { r, g, b, a } }],
-      ...(options.timestampWrites ? { timestampWrites: options.timestampWrites } : {}),
-    });
-    const { x, y, width, height } = options.within ? intersect(plan.rect, options.within) : plan.rect;
-    if (width > 0 && height > 0) {
-      pass.setPipeline(pipeline);
-      pass.setBindGroup(0, this.bindGroup(texture, plan.filter));
-      pass.setScissorRect(x, y, width, height);
-      pass.draw(3);
-    }
-    pass.end();
   }
 }
 

@@ -92,5 +92,6 @@ export function frameValues(state: SceneState, seconds: number, width: number, h
     textureRepeat: textureRepeat(state.majorRadius, state.minorRadius),
     viewportSize: [width, height],
     background: encodeSrgbColour(BACKGROUND),
+    backgroundLinear: BACKGROUND,
   };
 }

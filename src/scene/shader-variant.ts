@@ -11,6 +11,8 @@ export interface ShaderVariant {
   readonly textured: boolean;
   readonly specular: boolean;
   readonly shadows: boolean;
+  /** Edge pixels traced again with 16 rays (shaded and mask views only). */
+  readonly aa: boolean;
   /** Thin tube: evaluate F in its factored form (see shaders/torus-intersect.wgsl). */
   readonly factoredField: boolean;
 }
@@ -22,13 +24,14 @@ export function shaderVariant(state: SceneState): ShaderVariant {
     textured: state.texture && state.view === 'shaded',
     specular: state.specular && state.view === 'shaded',
     shadows: state.shadows && state.view === 'shaded',
+    aa: state.aa && (state.view === 'shaded' || state.view === 'mask'),
     factoredField: state.minorRadius / state.majorRadius < FACTORED_FIELD_BELOW,
   };
 }
 
 export function variantKey(variant: ShaderVariant): string {
   const on = (flag: boolean, name: string) => (flag ? `+${name}` : '');
-  return `${variant.solver}/${variant.view}${on(variant.textured, 'texture')}${on(variant.specular, 'specular')}${on(variant.shadows, 'shadows')}/${variant.factoredField ? 'factored' : 'quartic'}`;
+  return `${variant.solver}/${variant.view}${on(variant.textured, 'texture')}${on(variant.specular, 'specular')}${on(variant.shadows, 'shadows')}${on(variant.aa, 'aa')}/${variant.factoredField ? 'factored' : 'quartic'}`;
 }
 
 /** Values of the `override` declarations in shaders/render.wgsl and torus-intersect.wgsl. */

@@ -77,7 +77,7 @@ export const DEFAULT_STATE: SceneState = {
   pattern: 'checkered',
   texture: true,
   view: 'shaded',
-  aa: false,
+  aa: true,
   filter: 'nearest',
   size: null,
   animate: true,

@@ -1,7 +1,8 @@
 // Golden images of the app's pictures at 256×256 with time frozen: each pattern with the texture
-// on, the plain albedo with it off, and the normal and uv debug views. Run
-// `npm run golden:update` to change them (and the README screenshot), then look at
-// tests/output/screenshots/.
+// on, the plain albedo with it off, the debug views, and each quality mode (anti-aliasing off,
+// the anti-aliased mask, highlights and shadows off and on under a low light, each filter on a
+// grazing view). Run `npm run golden:update` to change them (and the README screenshot), then
+// look at tests/output/screenshots/.
 
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession, type AppPage } from './support/browser-session';
@@ -11,6 +12,9 @@ import { resolve } from 'node:path';
 
 const BASE = 'size=256x256&animate=0';
 
+const LOW_LIGHT = `${BASE}&light=20,12`;
+const GRAZING = `${BASE}&eye=0,0.35,4.5&fov=30`;
+
 const PICTURES: [name: string, query: string][] = [
   ['checkered', `${BASE}&pattern=checkered`],
   ['geometric', `${BASE}&pattern=geometric`],
@@ -18,6 +22,18 @@ const PICTURES: [name: string, query: string][] = [
   ['texture-off', `${BASE}&texture=0`],
   ['view-normal', `${BASE}&view=normal`],
   ['view-uv', `${BASE}&view=uv`],
+  ['view-depth', `${BASE}&view=depth`],
+  ['aa-off', `${BASE}&aa=0`],
+  ['mask-aa', `${BASE}&view=mask`],
+  ['mask-aa-off', `${BASE}&view=mask&aa=0`],
+  ['low-light', LOW_LIGHT],
+  ['low-light-no-shadows', `${LOW_LIGHT}&shadows=0`],
+  ['low-light-no-specular', `${LOW_LIGHT}&specular=0`],
+  ['view-shadow', `${LOW_LIGHT}&view=shadow`],
+  ['filter-nearest', `${GRAZING}&filter=nearest`],
+  ['filter-linear', `${GRAZING}&filter=linear`],
+  ['filter-trilinear', `${GRAZING}&filter=trilinear`],
+  ['filter-anisotropic', `${GRAZING}&filter=anisotropic`],
 ];
 
 let session: BrowserSession;

@@ -35,7 +35,7 @@ const BASELINE = {
 /** The named parameters on first load (headless Chromium does not prefer reduced motion). */
 const DEFAULT_NAMES: ReportedState = {
   view: 'shaded', pattern: 'checkered', filter: 'nearest', lightFrame: 'object', solver: 'robust',
-  texture: '1', aa: '0', animate: '1', stats: '1', specular: '1', shadows: '1',
+  texture: '1', aa: '1', animate: '1', stats: '1', specular: '1', shadows: '1',
 };
 
 const tally = { run: 0, passed: 0 };

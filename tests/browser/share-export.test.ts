@@ -41,7 +41,8 @@ describe('the address', () => {
     const length = await app.page.evaluate(() => history.length);
     for (const fov of ['30', '35', '40']) await app.page.evaluate((f) => window.torusApp.set({ fov: f }), fov);
     await app.page.evaluate(() => window.torusApp.set({ pattern: 'waves', light: '120,25' }));
-    await settle(app.page);
+    // The address follows within a moment (it is replaced at most every 200 ms).
+    await app.page.waitForFunction(() => new URLSearchParams(location.search).get('light') === '120,25', { timeout: 5000 });
     const query = new URLSearchParams(await app.page.evaluate(() => location.search));
     expect(query.get('fov')).toBe('40');
     expect(query.get('pattern')).toBe('waves');

@@ -4,6 +4,7 @@
 import { readdirSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
+  EDGE_SHADER_PARTS,
   FLOOR_SHADER_PARTS,
   MIPMAP_SHADER_PARTS,
   RENDER_SHADER_PARTS,
@@ -12,7 +13,7 @@ import {
   describeCompilation,
 } from '../../../src/gpu/shader-source';
 
-const PROGRAMS = [RENDER_SHADER_PARTS, FLOOR_SHADER_PARTS, SOLVER_BENCH_SHADER_PARTS, MIPMAP_SHADER_PARTS];
+const PROGRAMS = [RENDER_SHADER_PARTS, FLOOR_SHADER_PARTS, SOLVER_BENCH_SHADER_PARTS, MIPMAP_SHADER_PARTS, EDGE_SHADER_PARTS];
 
 describe('assembleShader', () => {
   const shader = assembleShader([

@@ -56,7 +56,7 @@ describe('enumerations shared with WGSL', () => {
 
   it('sets exactly the override constants that the render shader declares', () => {
     const declared = [...`${render}\n${intersect}`.matchAll(/^override\s+(\w+)\s*:/gm)].map((m) => m[1]).sort();
-    const variant = { solver: 'robust', view: 'shaded', textured: true, specular: true, shadows: true, factoredField: false } as const;
+    const variant = { solver: 'robust', view: 'shaded', textured: true, specular: true, shadows: true, aa: true, factoredField: false } as const;
     expect(Object.keys(overrideConstants(variant)).sort()).toEqual(declared);
   });
 });
