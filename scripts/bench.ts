@@ -75,6 +75,58 @@ async function measureFrames(session: BrowserSession, size: number, scene: (type
   return { size, scene: scene.name, floorMs, oursMs, classicMs, oursOverFloor: oursMs / floorMs, oursOverClassic: oursMs / classicMs };
 }
 
+/** The default scene with one setting changed at a time: what each feature costs. */
+const FEATURES: { name: string; query: string }[] = [
+  { name: 'defaults (aa, highlights, shadows, nearest)', query: '' },
+  { name: 'aa=0', query: 'aa=0' },
+  { name: 'shadows=0', query: 'shadows=0' },
+  { name: 'specular=0', query: 'specular=0' },
+  { name: 'filter=trilinear', query: 'filter=trilinear' },
+  { name: 'filter=anisotropic', query: 'filter=anisotropic' },
+  { name: 'texture=0', query: 'texture=0' },
+  { name: 'all off (seed features only)', query: 'aa=0&shadows=0&specular=0' },
+];
+
+interface FeatureRow {
+  feature: string;
+  floorMs: number;
+  ms: number;
+  overFloor: number;
+  overDefaults: number;
+}
+
+async function measureFeatures(session: BrowserSession, size: number): Promise<FeatureRow[]> {
+  const app = await session.open(`size=${size}x${size}&animate=0&stats=0`);
+  const times = await app.page.evaluate(
+    async (features, rounds, warmUp) => {
+      const t = window.torusApp;
+      const result: { floor: number[]; frames: number[][] } = { floor: [], frames: features.map(() => []) };
+      for (let k = 0; k < warmUp + rounds; k++) {
+        const f = await t.debug.floorFrame();
+        if (k >= warmUp) result.floor.push(f);
+        for (let i = 0; i < features.length; i++) {
+          const params = Object.fromEntries(new URLSearchParams(features[i] ?? ''));
+          await t.set({ aa: '1', shadows: '1', specular: '1', filter: 'nearest', texture: '1', ...params });
+          const ms = await t.frame();
+          if (k >= warmUp) result.frames[i]?.push(ms);
+        }
+      }
+      return result;
+    },
+    FEATURES.map((f) => f.query),
+    Math.max(3, Math.floor(ROUNDS / 2)),
+    WARM_UP,
+  );
+  if (app.problems.length > 0) throw new Error(app.problems.join('\n'));
+  await app.page.close();
+  const floorMs = median(times.floor);
+  const defaults = median(times.frames[0] ?? []);
+  return FEATURES.map((f, i) => {
+    const ms = median(times.frames[i] ?? []);
+    return { feature: f.name, floorMs, ms, overFloor: ms / floorMs, overDefaults: ms / defaults };
+  });
+}
+
 async function measureSolvers(session: BrowserSession) {
   const [width, height] = SOLVER_RAYS;
   const app = await session.open('size=256x256&animate=0&stats=0');
@@ -99,6 +151,7 @@ async function measureSolvers(session: BrowserSession) {
     height,
     Math.max(3, Math.floor(ROUNDS / 3)),
   );
+  if (app.problems.length > 0) throw new Error(app.problems.join('\n'));
   await app.page.close();
   const rays = width * height;
   const oursMs = median(result.ours);
@@ -139,6 +192,11 @@ try {
   for (const r of frames) {
     console.log(`| ${r.size}² | ${r.scene} | ${r.floorMs.toFixed(2)} | ${r.oursMs.toFixed(2)} | ${r.classicMs.toFixed(2)} | ${r.oursOverFloor.toFixed(2)} | ${r.oursOverClassic.toFixed(2)} |`);
   }
+  const features = await measureFeatures(session, SIZES[0] ?? 512);
+  console.log(`\nWhat each feature costs (${SIZES[0]}², default scene, one setting changed at a time):`);
+  console.log('| setting | ms | / floor | / defaults |');
+  console.log('|---|---:|---:|---:|');
+  for (const f of features) console.log(`| ${f.feature} | ${f.ms.toFixed(2)} | ${f.overFloor.toFixed(2)} | ${f.overDefaults.toFixed(2)} |`);
   const solvers = await measureSolvers(session);
   console.log(`\nSolver alone (compute pass, ${solvers.rays} rays of the default view, ${solvers.timing}):`);
   console.log(`  ours    ${solvers.oursMs.toFixed(2)} ms = ${(solvers.oursRaysPerSecond / 1e6).toFixed(1)} M intersections/s`);
@@ -151,7 +209,7 @@ try {
   mkdirSync(output, { recursive: true });
   writeFileSync(
     resolve(output, 'bench.json'),
-    `${JSON.stringify({ browser: version, quick, rounds: ROUNDS, warmUp: WARM_UP, frames, solvers, firstFrameMs, jsGzipBytes }, null, 2)}\n`,
+    `${JSON.stringify({ browser: version, quick, rounds: ROUNDS, warmUp: WARM_UP, frames, features, solvers, firstFrameMs, jsGzipBytes }, null, 2)}\n`,
   );
   console.log(`\nWrote tests/output/bench.json`);
 } finally {

@@ -1,8 +1,8 @@
 // Edge pass of the anti-aliasing, a compute pass over the traced box in 2×2 blocks (the quads a
-// rasteriser shades together): lists the blocks holding an edge pixel, so that only they are
-// traced again with 16 rays per pixel. A pixel is an edge when one of its 8 neighbours differs in
-// hit or miss (a silhouette) or, both hits, in distance by more than 5 % (a tube in front of
-// another part of the torus).
+// rasteriser shades together): lists the runs of consecutive blocks along a row that hold an edge
+// pixel, so that only they are traced again with 16 rays per pixel, in as few primitives as
+// possible. A pixel is an edge when one of its 8 neighbours differs in hit or miss (a silhouette)
+// or, both hits, in distance by more than 5 % (a tube in front of another part of the torus).
 
 const EDGE_DISTANCE_JUMP: f32 = 0.05;
 
@@ -20,6 +20,13 @@ fn isEdge(centre: vec2i, size: vec2i) -> bool {
   return edge;
 }
 
+// Longest run listed as one entry (the count has 6 bits).
+const MAX_RUN: i32 = 63;
+
+fn isEdgeBlock(block: vec2i, size: vec2i) -> bool {
+  return isEdge(block, size) || isEdge(block + vec2i(1, 0), size) || isEdge(block + vec2i(0, 1), size) || isEdge(block + vec2i(1, 1), size);
+}
+
 @compute @workgroup_size(8, 8)
 fn edgeMain(@builtin(global_invocation_id) id: vec3u) {
   // Blocks start on even pixels of the framebuffer, as the rasteriser's quads do.
@@ -30,11 +37,16 @@ fn edgeMain(@builtin(global_invocation_id) id: vec3u) {
     return;
   }
   let size = vec2i(textureDimensions(primaryDistance));
-  let edge = isEdge(block, size) || isEdge(block + vec2i(1, 0), size) || isEdge(block + vec2i(0, 1), size) || isEdge(block + vec2i(1, 1), size);
-  if (edge) {
-    let index = atomicAdd(&edgeListWriter.vertexCount, 6u) / 6u;
-    if (index < arrayLength(&edgeListWriter.pixels)) {
-      edgeListWriter.pixels[index] = u32(block.x) | (u32(block.y) << 16u);
-    }
+  // Only the first block of a run lists it, with the run's length.
+  if (!isEdgeBlock(block, size) || (block.x - 2 >= first.x && isEdgeBlock(block - vec2i(2, 0), size))) {
+    return;
+  }
+  var count = 1;
+  while (count < MAX_RUN && block.x + 2 * count < end.x && isEdgeBlock(block + vec2i(2 * count, 0), size)) {
+    count++;
+  }
+  let index = atomicAdd(&edgeListWriter.vertexCount, 6u) / 6u;
+  if (index < arrayLength(&edgeListWriter.pixels)) {
+    edgeListWriter.pixels[index] = u32(block.x) | (u32(block.y) << 13u) | (u32(count) << 26u);
   }
 }

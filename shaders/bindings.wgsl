@@ -28,15 +28,15 @@ struct Frame {
 @group(0) @binding(2) var patternSampler: sampler;
 
 // Anti-aliasing. The edge pass (shaders/aa-edges.wgsl) reads each pixel's distance (-1 for a
-// miss) and appends the 2×2 blocks holding edge pixels to a list, whose head is the indirect draw
-// of the supersampling pass: 6 vertices (a square, two triangles) per listed block, all in a
-// single draw of vertexCount = 6 · blocks.
+// miss) and appends runs of 2×2 blocks holding edge pixels to a list, whose head is the indirect
+// draw of the supersampling pass: 6 vertices (a rectangle, two triangles) per listed run, all in
+// a single draw of vertexCount = 6 · runs.
 struct EdgeList {
   vertexCount: u32,
   instanceCount: u32,
   firstVertex: u32,
   firstInstance: u32,
-  pixels: array<u32>,      // first pixel of a 2×2 block: x | y << 16
+  pixels: array<u32>,      // a run: first pixel x | y << 13 | blocks << 26
 }
 
 struct EdgeListWriter {

@@ -67,7 +67,7 @@ export class SolverBench {
     const pipeline = await this.pipeline(solver, factoredField);
     const groups = [
       this.device.createBindGroup({ layout: pipeline.getBindGroupLayout(0), entries: [{ binding: 0, resource: { buffer: this.uniforms } }] }),
-      this.device.createBindGroup({ layout: pipeline.getBindGroupLayout(1), entries: [{ binding: 0, resource: { buffer: this.distances } }] }),
+      this.device.createBindGroup({ layout: pipeline.getBindGroupLayout(1), entries: [{ binding: 2, resource: { buffer: this.distances } }] }),
     ];
     const encoder = this.device.createCommandEncoder({ label: 'SolverBench.encoder' });
     const timestampWrites = this.timer?.passTimestamps() as GPUComputePassTimestampWrites | undefined;
