@@ -52,6 +52,10 @@ const ready = app.start().then(
 );
 ready.catch(() => undefined);
 window.torusApp = createTorusApi(app, ready);
+app.onFatal = (message) => {
+  console.error(message);
+  showFatalError(fatalPanel, canvas, message);
+};
 
 const frameStats = new FrameStats(element<HTMLElement>('#frame-stats'));
 app.onFrame = (milliseconds, gpu) => frameStats.record(milliseconds, gpu);

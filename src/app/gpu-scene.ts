@@ -31,14 +31,22 @@ export type EncodePass = (
   targets: AntialiasTargets,
 ) => void;
 
+/** Canvas sizes whose anti-aliasing targets are kept. */
+const KEPT_TARGET_SIZES = 4;
+
 /** Rows per export tile: small enough to report progress, large enough to stay efficient. */
 const EXPORT_TILE_ROWS = 256;
 
 export class GpuScene {
   private floor: Promise<FloorRenderer> | null = null;
   private solverBench: Promise<SolverBench> | null = null;
-  /** Distance and stencil targets of the canvas's size, remade only when that size changes. */
-  private canvasTargets: AntialiasTargets | null = null;
+  /**
+   * Distance targets and edge lists for the last few canvas sizes, so that switching between
+   * sizes reuses them; older ones are destroyed.
+   */
+  private readonly canvasTargets = new Map<string, AntialiasTargets>();
+  /** Set when the app itself destroys the device: that loss is not recovered from. */
+  private closing = false;
 
   private constructor(
     readonly context: GpuContext,
@@ -51,10 +59,15 @@ export class GpuScene {
     private readonly mipmaps: MipmapGenerator,
   ) {}
 
-  static async create(canvas: HTMLCanvasElement, first: ShaderVariant): Promise<GpuScene> {
+  /** `onLost` hears of every loss of the device except the one `close()` causes. */
+  static async create(canvas: HTMLCanvasElement, first: ShaderVariant, onLost: (info: GPUDeviceLostInfo) => void): Promise<GpuScene> {
     const context = await requestGpu();
     const { device } = context;
     device.addEventListener('uncapturederror', (event) => console.error(`WebGPU error: ${event.error.message}`));
+    let scene: GpuScene | null = null;
+    void device.lost.then((info) => {
+      if (!scene?.closing) onLost(info);
+    });
     const renderer = await TorusRenderer.create(device, context.canvasFormat, first);
     const canvasContext = canvas.getContext('webgpu');
     if (!canvasContext) throw new GpuUnavailableError('The canvas could not provide a WebGPU context.');
@@ -66,7 +79,20 @@ export class GpuScene {
     });
     const timer = context.timestamps ? new FrameTimer(device) : null;
     const mipmaps = await MipmapGenerator.create(device, PATTERN_FORMAT);
-    return new GpuScene(context, renderer, canvasContext, timer, new CanvasReadback(device), fallbackTexture(device), mipmaps);
+    scene = new GpuScene(context, renderer, canvasContext, timer, new CanvasReadback(device), fallbackTexture(device), mipmaps);
+    return scene;
+  }
+
+  /** Test hook: loses the device as a GPU reset would; resolves once the loss was reported. */
+  async loseForTest(): Promise<void> {
+    this.device.destroy();
+    await this.device.lost;
+  }
+
+  /** The app's own teardown: the device goes, and no recovery follows. */
+  close(): void {
+    this.closing = true;
+    this.device.destroy();
   }
 
   /** What pattern textures are uploaded with. */
@@ -89,11 +115,7 @@ export class GpuScene {
     const target = this.canvasContext.getCurrentTexture();
     const encoder = device.createCommandEncoder({ label: 'GpuScene.frame' });
     const timestamps = options.timed ? this.timer?.passTimestamps() : undefined;
-    if (!this.canvasTargets || this.canvasTargets.width !== target.width || this.canvasTargets.height !== target.height) {
-      this.canvasTargets?.destroy();
-      this.canvasTargets = this.renderer.createTargets(target.width, target.height);
-    }
-    encodePass(encoder, target.createView(), timestamps, this.canvasTargets);
+    encodePass(encoder, target.createView(), timestamps, this.targetsFor(target.width, target.height));
     const timed = timestamps ? (this.timer?.resolve(encoder) ?? false) : false;
     if (options.readPixels) this.readback.copy(encoder, target);
     const submittedAt = performance.now();
@@ -103,6 +125,23 @@ export class GpuScene {
     const wall = performance.now() - submittedAt;
     const gpuMs = timed && this.timer ? await this.timer.read() : null;
     return { milliseconds: gpuMs ?? wall, gpu: gpuMs !== null, pixels: pixels ? await pixels : null };
+  }
+
+  private targetsFor(width: number, height: number): AntialiasTargets {
+    const key = `${width}x${height}`;
+    let targets = this.canvasTargets.get(key);
+    if (targets) {
+      this.canvasTargets.delete(key);
+    } else {
+      targets = this.renderer.createTargets(width, height);
+      while (this.canvasTargets.size >= KEPT_TARGET_SIZES) {
+        const [oldest, old] = this.canvasTargets.entries().next().value as [string, AntialiasTargets];
+        old.destroy();
+        this.canvasTargets.delete(oldest);
+      }
+    }
+    this.canvasTargets.set(key, targets);
+    return targets;
   }
 
   /** The benchmark floor: a constant-colour full-screen pass; its milliseconds. */

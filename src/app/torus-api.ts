@@ -21,6 +21,8 @@ export interface TorusAppApi {
     floorFrame(): Promise<number>;
     /** Intersects every pixel ray of the current camera at width×height with one solver, alone. */
     benchSolver(width: number, height: number, solver: Solver): Promise<SolverBenchResult>;
+    /** Loses the GPU device as a reset would; resolves once the app has recovered. */
+    loseDevice(): Promise<void>;
     /** Compiles WGSL files as the app does; the errors with file and line. */
     shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]>;
   };
@@ -58,6 +60,10 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
       benchSolver: async (width, height, solver) => {
         await ready;
         return app.benchSolver(width, height, solver);
+      },
+      loseDevice: async () => {
+        await ready;
+        return app.simulateDeviceLoss();
       },
       shaderErrors: async (parts) => {
         await ready;

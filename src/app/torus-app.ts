@@ -28,7 +28,11 @@ export class TorusApp {
   private serial: Promise<unknown> = Promise.resolve();
   private scheduled = false;
   private submittedFrames = 0;
+  /** Pending while a lost device is being replaced. */
+  private recovery: Promise<void> | null = null;
   readonly patterns = new PatternLibrary();
+  /** Told when the GPU is gone for good (no adapter or device after a loss). */
+  onFatal: ((message: string) => void) | null = null;
   /** Told of every frame the animation loop draws: milliseconds, and whether they are GPU time. */
   onFrame: ((milliseconds: number, gpu: boolean) => void) | null = null;
 
@@ -40,7 +44,7 @@ export class TorusApp {
 
   /** Acquires the GPU, builds every resource and draws the first frame. */
   async start(): Promise<void> {
-    this.gpu = await GpuScene.create(this.canvas, shaderVariant(this.state));
+    this.gpu = await this.createScene();
     this.state = this.validate(this.state, this.state);
     const maxSide = Math.min(MAX_CANVAS_SIZE, this.gpu.maxTextureSize);
     const sized = new Promise<void>((resolve) => {
@@ -56,6 +60,52 @@ export class TorusApp {
     if (this.state.animate) this.clock.start();
     await this.frame();
     if (this.state.animate) this.requestRender();
+  }
+
+  private createScene(): Promise<GpuScene> {
+    return GpuScene.create(this.canvas, shaderVariant(this.state), (info) => this.deviceLost(info));
+  }
+
+  /**
+   * A lost device (a GPU reset, a driver update, the browser reclaiming it) is replaced: a new
+   * adapter and device, every resource rebuilt, the same state and picture. Calls made meanwhile
+   * wait for it.
+   */
+  private deviceLost(info: GPUDeviceLostInfo): void {
+    console.warn(`The GPU device was lost (${info.reason || 'unknown'}: ${info.message}); rebuilding.`);
+    this.gpu = null;
+    this.texture = null;
+    this.recovery = this.rebuild().finally(() => {
+      this.recovery = null;
+    });
+  }
+
+  private async rebuild(): Promise<void> {
+    const attempts = 3;
+    for (let attempt = 1; attempt <= attempts; attempt++) {
+      try {
+        this.patterns.forgetTextures();
+        const gpu = await this.createScene();
+        await gpu.renderer.preparePipeline(shaderVariant(this.state));
+        this.gpu = gpu;
+        await this.showPattern(this.state.pattern);
+        this.notify('The GPU was reset; the picture has been restored.');
+        this.requestRender();
+        return;
+      } catch (error) {
+        if (attempt === attempts) {
+          this.onFatal?.(`The GPU was lost and could not be recovered: ${(error as Error).message}`);
+          return;
+        }
+        await new Promise((resolve) => setTimeout(resolve, 200 * attempt));
+      }
+    }
+  }
+
+  /** Test hook: loses the GPU device as a reset would; resolves once the app has recovered. */
+  async simulateDeviceLoss(): Promise<void> {
+    await this.ready().loseForTest();
+    await this.recovery;
   }
 
   getState(): SceneState {
@@ -116,8 +166,8 @@ export class TorusApp {
    * readable message (and the current texture stays) when it cannot be used at all.
    */
   async addImage(image: Blob, fileName: string): Promise<string> {
-    if (!this.gpu) throw new Error('The GPU is not ready.');
-    const { pattern } = await this.patterns.addImage(this.gpu.uploader, image, fileName);
+    await this.recovery;
+    const { pattern } = await this.patterns.addImage(this.ready().uploader, image, fileName);
     for (const listener of this.listeners) listener(this.state);
     await this.set({ pattern: pattern.name });
     return pattern.name;
@@ -168,7 +218,7 @@ export class TorusApp {
   }
 
   shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]> {
-    return this.ready().shaderErrors(parts);
+    return this.enqueue(() => this.ready().shaderErrors(parts));
   }
 
   private ready(): GpuScene {
@@ -177,7 +227,11 @@ export class TorusApp {
   }
 
   private enqueue<T>(task: () => Promise<T>): Promise<T> {
-    const run = this.serial.then(task, task);
+    const afterRecovery = async () => {
+      await this.recovery;
+      return task();
+    };
+    const run = this.serial.then(afterRecovery, afterRecovery);
     this.serial = run.catch(() => undefined);
     return run;
   }

@@ -2,6 +2,7 @@
 // chains, so the sampler returns linear values and the file's colours reach the screen unchanged;
 // plus the fallback shown when an image cannot be had.
 
+import { imageSize, type ImageSize } from './image-size';
 import { mipLevelCount, type MipmapGenerator } from './mipmaps';
 
 export class TextureLoadError extends Error {
@@ -45,22 +46,23 @@ export async function textureFromBlob(uploader: TextureUploader, blob: Blob, lab
   const { device } = uploader;
   if (blob.size === 0) throw new TextureLoadError(`${label} is empty`);
   if (blob.size > MAX_IMAGE_BYTES) throw new TextureLoadError(`${label} is larger than ${MAX_IMAGE_BYTES / 1024 / 1024} MB`);
+  const limit = device.limits.maxTextureDimension2D;
+  const declared = await imageSize(blob);
+  let downscaledFrom: LoadedImage['downscaledFrom'] = null;
   let bitmap: ImageBitmap;
   try {
-    bitmap = await createImageBitmap(blob, { premultiplyAlpha: 'none' });
+    // An image known from its header to be too large is decoded straight to a size that fits.
+    bitmap = await createImageBitmap(blob, { premultiplyAlpha: 'none', ...(declared ? fitWithin(declared, limit) : {}) });
   } catch {
-    throw new TextureLoadError(`${label} could not be decoded: it is not an image this browser can read, or it is corrupt or truncated`);
+    throw new TextureLoadError(`${label} could not be decoded: it is not an image this browser can read, or it is corrupt, truncated or too large to decode`);
   }
-  const limit = device.limits.maxTextureDimension2D;
-  let downscaledFrom: LoadedImage['downscaledFrom'] = null;
+  if (declared && (declared.width > limit || declared.height > limit)) downscaledFrom = declared;
   if (bitmap.width > limit || bitmap.height > limit) {
     downscaledFrom = { width: bitmap.width, height: bitmap.height };
-    const factor = limit / Math.max(bitmap.width, bitmap.height);
-    const resizeWidth = Math.max(1, Math.floor(bitmap.width * factor));
-    const resizeHeight = Math.max(1, Math.floor(bitmap.height * factor));
+    const resize = fitWithin(downscaledFrom, limit);
     bitmap.close();
     try {
-      bitmap = await createImageBitmap(blob, { premultiplyAlpha: 'none', resizeWidth, resizeHeight, resizeQuality: 'high' });
+      bitmap = await createImageBitmap(blob, { premultiplyAlpha: 'none', ...resize });
     } catch {
       throw new TextureLoadError(`${label} is too large to scale down to ${limit} pixels`);
     }
@@ -76,6 +78,17 @@ export async function textureFromBlob(uploader: TextureUploader, blob: Blob, lab
   bitmap.close();
   uploader.mipmaps.generate(texture);
   return { texture, downscaledFrom };
+}
+
+/** Resize options for createImageBitmap that bring `size` within `limit` (none if it fits). */
+function fitWithin(size: ImageSize, limit: number): { resizeWidth?: number; resizeHeight?: number; resizeQuality?: ResizeQuality } {
+  if (size.width <= limit && size.height <= limit) return {};
+  const factor = limit / Math.max(size.width, size.height);
+  return {
+    resizeWidth: Math.max(1, Math.floor(size.width * factor)),
+    resizeHeight: Math.max(1, Math.floor(size.height * factor)),
+    resizeQuality: 'high',
+  };
 }
 
 /** Magenta and grey squares: unmistakably "the image is missing". */

@@ -8,7 +8,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession, type AppPage } from './support/browser-session';
 import { saveScreenshot } from './support/golden';
 import { pixelAt, readCanvas, type Image } from './support/images';
-import { imageFixtures, pngBytes } from './support/image-files';
+import { hugePng, imageFixtures, pngBytes } from './support/image-files';
 
 let session: BrowserSession;
 let app: AppPage;
@@ -66,6 +66,7 @@ describe('a good image', () => {
 describe('images that cannot be used', () => {
   const broken: [string, keyof typeof files, RegExp][] = [
     ['a truncated PNG', 'truncated', /truncated\.png could not be decoded/],
+    ['a corrupt PNG (valid header, garbage data)', 'corrupt', /corrupt\.png could not be decoded/],
     ['an empty file', 'empty', /empty\.png is empty/],
     ['a text file named .png', 'text', /notes\.png could not be decoded/],
     ['a format the browser cannot decode', 'tiff', /scan\.tiff could not be decoded/],
@@ -99,6 +100,25 @@ describe('an image wider than the GPU allows', () => {
   });
 });
 
+describe('a 16000 × 16000 PNG', () => {
+  it('is scaled down to fit and said so, or refused with a message, the texture kept', async () => {
+    const before = (await state(app.page)).pattern;
+    const count = await app.page.$$eval('#pattern option', (list) => list.length);
+    await upload(app.page, hugePng());
+    await until(async () => (await notices(app.page)).some((n) => /huge-16000\.png/.test(n) || /16000×16000/.test(n)), 'a notice about the huge image');
+    const said = (await notices(app.page)).join('\n');
+    const pattern = (await state(app.page)).pattern;
+    console.log(`16000 × 16000 PNG: ${pattern === before ? 'refused' : 'scaled down'}; the page said: ${said.split('\n').pop()}`);
+    if (pattern === before) {
+      expect(said).toMatch(/huge-16000\.png (could not be decoded|is too large)/);
+      expect(await app.page.$$eval('#pattern option', (list) => list.length)).toBe(count);
+    } else {
+      expect(said).toMatch(/16000×16000, larger than this GPU allows \(8192\); it was scaled down/);
+    }
+    await app.page.evaluate((p) => window.torusApp.set({ pattern: p }), before);
+  }, 120_000);
+});
+
 describe('drop and paste', () => {
   const pngBase64 = pngBytes(16, 16, () => [20, 200, 60]).toString('base64');
 
@@ -121,15 +141,20 @@ describe('drop and paste', () => {
     );
   }
 
+  /** The name the next user image will get. */
+  const nextImage = async (page: Page) => `image-${(await page.$$eval('#pattern option', (list) => list.length)) - 3 + 1}`;
+
   it('takes an image dropped on the page', async () => {
+    const name = await nextImage(app.page);
     await deliver(app.page, 'drop', 'dropped.png');
-    await until(async () => (await state(app.page)).pattern === 'image-3', 'the dropped image');
+    await until(async () => (await state(app.page)).pattern === name, 'the dropped image');
     expect(await app.page.$$eval('#pattern option', (list) => list.map((o) => o.textContent))).toContain('dropped.png');
   });
 
   it('takes a pasted image', async () => {
+    const name = await nextImage(app.page);
     await deliver(app.page, 'paste', 'pasted.png');
-    await until(async () => (await state(app.page)).pattern === 'image-4', 'the pasted image');
+    await until(async () => (await state(app.page)).pattern === name, 'the pasted image');
     const image = await readCanvas(app.page);
     expect(countColour(image, greenish)).toBeGreaterThan(1000);
   });
