@@ -4,6 +4,8 @@
 import type { Pixels } from '../gpu/canvas-readback';
 import type { ShaderPart } from '../gpu/shader-source';
 import type { SolverBenchResult } from '../gpu/solver-bench';
+import { frameValues } from '../scene/frame-values';
+import { shaderVariant } from '../scene/shader-variant';
 import type { Solver } from '../scene/state';
 import type { TorusApp } from './torus-app';
 
@@ -55,11 +57,13 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
       frameCount: () => app.frameCount,
       floorFrame: async () => {
         await ready;
-        return app.floorFrame();
+        return app.withGpu((gpu) => gpu.floorFrame());
       },
       benchSolver: async (width, height, solver) => {
         await ready;
-        return app.benchSolver(width, height, solver);
+        return app.withGpu((gpu, state, seconds) =>
+          gpu.benchSolver(frameValues(state, seconds, width, height), solver, shaderVariant(state).factoredField),
+        );
       },
       loseDevice: async () => {
         await ready;
@@ -67,7 +71,7 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
       },
       shaderErrors: async (parts) => {
         await ready;
-        return app.shaderErrors(parts);
+        return app.withGpu((gpu) => gpu.shaderErrors(parts));
       },
     },
   };

@@ -3,20 +3,17 @@
 // talk to it through `set`, the camera and image methods, and `subscribe`.
 
 import type { Pixels } from '../gpu/canvas-readback';
-import type { ShaderPart } from '../gpu/shader-source';
-import type { SolverBenchResult } from '../gpu/solver-bench';
 import type { Vec3 } from '../math/vec3';
-import { framePlan, frameValues, resolveEye } from '../scene/frame-values';
+import { framePlan, resolveEye } from '../scene/frame-values';
 import { applyParams, formatQuery, formatState, type ParamInput } from '../scene/params';
 import { shaderVariant, variantKey } from '../scene/shader-variant';
-import { DEFAULT_STATE, MAX_CANVAS_SIZE, poseAt, type SceneState, type Solver } from '../scene/state';
+import { DEFAULT_STATE, MAX_CANVAS_SIZE, foldPose, type SceneState } from '../scene/state';
 import { AnimationClock } from './animation-clock';
 import { CanvasSizer } from './canvas-sizer';
 import { GpuScene, type FrameResult } from './gpu-scene';
+import { FrameLoop } from './frame-loop';
 import { PatternLibrary } from './pattern-library';
-
-/** Angles folded into (-180, 180] so that a long session keeps short, exact URL values. */
-const wrapDegrees = (a: number): number => a - 360 * Math.ceil((a - 180) / 360);
+import { usableState } from './usable-state';
 
 export class TorusApp {
   private gpu: GpuScene | null = null;
@@ -25,9 +22,16 @@ export class TorusApp {
   private sizer: CanvasSizer | null = null;
   private readonly clock = new AnimationClock();
   private readonly listeners = new Set<(state: SceneState) => void>();
-  private serial: Promise<unknown> = Promise.resolve();
-  private scheduled = false;
   private submittedFrames = 0;
+  private readonly loop = new FrameLoop({
+    // A frame whose pipeline is still being built is skipped; commit() asks again once it is ready.
+    canDraw: () => this.gpu !== null && this.texture !== null && this.gpu.renderer.isReady(shaderVariant(this.state)),
+    animating: () => this.state.animate && this.gpu !== null,
+    drawLoopFrame: async () => {
+      const frame = await this.render(false, false);
+      this.onFrame?.(frame.milliseconds, frame.gpu);
+    },
+  });
   /** Pending while a lost device is being replaced. */
   private recovery: Promise<void> | null = null;
   readonly patterns = new PatternLibrary();
@@ -107,6 +111,7 @@ export class TorusApp {
     await this.ready().loseForTest();
     await this.recovery;
   }
+
 
   getState(): SceneState {
     return this.state;
@@ -204,21 +209,9 @@ export class TorusApp {
     });
   }
 
-  /** Draws the benchmark floor (a constant-colour full-screen pass) now; its GPU milliseconds. */
-  floorFrame(): Promise<number> {
-    return this.enqueue(() => this.ready().floorFrame());
-  }
-
-  /** Intersects every pixel ray of the current camera at width×height with `solver`, alone. */
-  benchSolver(width: number, height: number, solver: Solver): Promise<SolverBenchResult> {
-    return this.enqueue(() => {
-      const values = frameValues(this.state, this.clock.seconds(), width, height);
-      return this.ready().benchSolver(values, solver, shaderVariant(this.state).factoredField);
-    });
-  }
-
-  shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]> {
-    return this.enqueue(() => this.ready().shaderErrors(parts));
+  /** Runs `task` on the GPU scene in turn with the frames (after any device rebuild). */
+  withGpu<T>(task: (gpu: GpuScene, state: SceneState, seconds: number) => Promise<T>): Promise<T> {
+    return this.enqueue(() => task(this.ready(), this.state, this.clock.seconds()));
   }
 
   private ready(): GpuScene {
@@ -226,14 +219,12 @@ export class TorusApp {
     return this.gpu;
   }
 
+  /** GPU tasks run in turn, after any device rebuild. */
   private enqueue<T>(task: () => Promise<T>): Promise<T> {
-    const afterRecovery = async () => {
+    return this.loop.enqueue(async () => {
       await this.recovery;
       return task();
-    };
-    const run = this.serial.then(afterRecovery, afterRecovery);
-    this.serial = run.catch(() => undefined);
-    return run;
+    });
   }
 
   /** Makes `next` the state: tells the listeners, prepares what it needs, then draws. */
@@ -259,24 +250,14 @@ export class TorusApp {
 
   /** Values the app cannot use are replaced by what it had, with a console warning. */
   private validate(state: SceneState, base: SceneState): SceneState {
-    let next = state;
-    if (!this.patterns.has(next.pattern)) {
-      console.warn(`Unknown pattern ${JSON.stringify(next.pattern)}; keeping ${base.pattern}.`);
-      next = { ...next, pattern: this.patterns.has(base.pattern) ? base.pattern : DEFAULT_STATE.pattern };
-    }
-    const limit = Math.min(MAX_CANVAS_SIZE, this.gpu?.maxTextureSize ?? MAX_CANVAS_SIZE);
-    if (next.size && Math.max(next.size.width, next.size.height) > limit) {
-      console.warn(`Canvas size ${next.size.width}x${next.size.height} exceeds this device's limit of ${limit}.`);
-      next = { ...next, size: base.size && Math.max(base.size.width, base.size.height) <= limit ? base.size : null };
-    }
-    return next;
+    return usableState(state, base, {
+      hasPattern: (name) => this.patterns.has(name),
+      maxCanvasSide: Math.min(MAX_CANVAS_SIZE, this.gpu?.maxTextureSize ?? MAX_CANVAS_SIZE),
+    });
   }
 
   private foldPose(state: SceneState): SceneState {
-    const seconds = this.clock.seconds();
-    if (seconds === 0) return state;
-    const pose = poseAt(state, seconds);
-    return { ...state, tilt: wrapDegrees(pose.tilt), spin: wrapDegrees(pose.spin), light: [wrapDegrees(pose.light[0]), pose.light[1]] };
+    return foldPose(state, this.clock.seconds());
   }
 
   private aspect(): number {
@@ -304,18 +285,7 @@ export class TorusApp {
   }
 
   private requestRender(): void {
-    if (this.scheduled || !this.gpu || !this.texture) return;
-    this.scheduled = true;
-    requestAnimationFrame(() => {
-      this.scheduled = false;
-      // A frame whose pipeline is still being built is skipped; commit() asks again once it is ready.
-      if (this.gpu?.renderer.isReady(shaderVariant(this.state))) {
-        this.render(false, false)
-          .then((frame) => this.onFrame?.(frame.milliseconds, frame.gpu))
-          .catch((error: unknown) => console.error(error));
-      }
-      if (this.state.animate) this.requestRender();
-    });
+    if (this.gpu && this.texture) this.loop.request();
   }
 
   /** `asked`: a frame asked for through the API, always timed, whose pipeline is awaited. */

@@ -102,3 +102,15 @@ export function poseAt(state: SceneState, seconds: number): { tilt: number; spin
     light: [state.light[0] + state.lightSpeed * seconds, state.light[1]],
   };
 }
+
+/** Angles folded into (-180, 180], so that a long session keeps short, exact URL values. */
+export function wrapDegrees(a: number): number {
+  return a - 360 * Math.ceil((a - 180) / 360);
+}
+
+/** The state with the pose after `seconds` of animated time made its time-0 pose. */
+export function foldPose(state: SceneState, seconds: number): SceneState {
+  if (seconds === 0) return state;
+  const pose = poseAt(state, seconds);
+  return { ...state, tilt: wrapDegrees(pose.tilt), spin: wrapDegrees(pose.spin), light: [wrapDegrees(pose.light[0]), pose.light[1]] };
+}

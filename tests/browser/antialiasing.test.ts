@@ -8,6 +8,7 @@ import { BrowserSession, type AppPage } from './support/browser-session';
 import { saveScreenshot } from './support/golden';
 import { readCanvas } from './support/images';
 import { renderCoverageReference } from './support/coverage-reference';
+import { referenceSceneParams } from './support/stress-scenes';
 
 const SIZE = [160, 120] as const;
 
@@ -47,16 +48,7 @@ afterAll(async () => {
 });
 
 async function coverage(aa: boolean, s: (typeof SCENES)[number]): Promise<Float64Array> {
-  await app.page.evaluate((p) => window.torusApp.set(p), {
-    aa: aa ? '1' : '0',
-    R: String(s.majorRadius),
-    r: String(s.minorRadius),
-    eye: s.eye.join(','),
-    target: s.target.join(','),
-    fov: String(s.fov),
-    tilt: String(s.tilt),
-    spin: String(s.spin),
-  });
+  await app.page.evaluate((p) => window.torusApp.set(p), { ...referenceSceneParams(s), aa: aa ? '1' : '0' });
   const image = await readCanvas(app.page);
   saveScreenshot(`aa-${s.name}-${aa ? 'on' : 'off'}`, image);
   const out = new Float64Array(image.width * image.height);

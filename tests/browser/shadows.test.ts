@@ -12,7 +12,7 @@ import { lightDirection } from '../../src/scene/frame-values';
 import { BrowserSession, type AppPage } from './support/browser-session';
 import { OUTPUT_DIR, saveScreenshot } from './support/golden';
 import { readCanvas, writePng, type Image } from './support/images';
-import type { StressScene } from './support/stress-scenes';
+import { referenceSceneParams, type StressScene } from './support/stress-scenes';
 
 interface ShadowScene extends StressScene {
   readonly light: readonly [number, number];
@@ -79,13 +79,7 @@ describe('self-shadowing against the float64 shadow mask', () => {
       const toLight: Vec3 = s.lightFrame === 'object' ? light : apply(transpose(pose), light);
       const reference = renderReferenceShadows(s, toLight);
       const ambiguous = renderReference(s).ambiguous;
-      await app.page.evaluate(
-        (p) => window.torusApp.set(p),
-        {
-          R: String(s.majorRadius), r: String(s.minorRadius), eye: s.eye.join(','), target: s.target.join(','), fov: String(s.fov),
-          tilt: String(s.tilt), spin: String(s.spin), light: s.light.join(','), lightFrame: s.lightFrame, size: `${s.width}x${s.height}`,
-        },
-      );
+      await app.page.evaluate((p) => window.torusApp.set(p), { ...referenceSceneParams(s), light: s.light.join(','), lightFrame: s.lightFrame });
       const image = await readCanvas(app.page);
       saveScreenshot(`shadow-${s.name}`, image);
       const ours = decode(image);

@@ -86,8 +86,8 @@ export const STRESS_SCENES: readonly StressScene[] = [
   scene({ name: 'tall-canvas', what: 'non-square canvas 120×260', ratio: 0.3, eye: from(6, 45, 60), tilt: 80, size: [120, 260] }),
 ];
 
-/** The app's URL parameters for a stress scene in the normal view. */
-export function sceneParams(s: StressScene, solver: 'robust' | 'classic'): Record<string, string> {
+/** The app's URL parameters for the torus, camera and canvas of a reference scene. */
+export function referenceSceneParams(s: ReferenceScene): Record<string, string> {
   return {
     R: String(s.majorRadius),
     r: String(s.minorRadius),
@@ -97,8 +97,10 @@ export function sceneParams(s: StressScene, solver: 'robust' | 'classic'): Recor
     tilt: String(s.tilt),
     spin: String(s.spin),
     size: `${s.width}x${s.height}`,
-    view: 'normal',
-    animate: '0',
-    solver,
   };
+}
+
+/** The app's URL parameters for a stress scene in the normal view. */
+export function sceneParams(s: StressScene, solver: 'robust' | 'classic'): Record<string, string> {
+  return { ...referenceSceneParams(s), view: 'normal', animate: '0', solver };
 }
