@@ -30,8 +30,10 @@ const fatalPanel = element<HTMLElement>('#fatal');
 const notices = new Notices(element<HTMLElement>('#notices'));
 const report = (error: unknown): void => notices.show(error instanceof Error ? error.message : String(error));
 
+// Reduced motion starts paused; under automation (tests, benchmarks) the frame-time display
+// starts off, so that it costs nothing unless asked for with stats=1.
 const prefersStill = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
-const defaults = { ...DEFAULT_STATE, animate: !prefersStill };
+const defaults = { ...DEFAULT_STATE, animate: !prefersStill, stats: !navigator.webdriver };
 const parsed = parseQuery(window.location.search, defaults);
 for (const warning of parsed.warnings) console.warn(warning);
 

@@ -117,7 +117,7 @@ describe('no per-frame allocation', () => {
 
 describe('frame-time display', () => {
   it('shows GPU milliseconds and frames per second while animating, beside the canvas', async () => {
-    const app = await session.open('size=96x96');
+    const app = await session.open('size=96x96&stats=1');
     await app.page.waitForFunction(() => /\d fps/.test(document.querySelector('#frame-stats')?.textContent ?? ''), { timeout: 10_000 });
     const text = await app.page.$eval('#frame-stats', (el) => el.textContent ?? '');
     expect(text).toMatch(/^(GPU|frame) \d+\.\d ms · \d+ fps$/);
@@ -133,9 +133,13 @@ describe('frame-time display', () => {
     await app.page.close();
   });
 
-  it('is hidden with stats=0', async () => {
+  it('is hidden with stats=0, and off by default under automation (tests and benchmarks)', async () => {
     const app = await session.open('size=96x96&animate=0&stats=0');
     expect(await app.page.$eval('#frame-stats', (el) => (el as HTMLElement).hidden)).toBe(true);
     await app.page.close();
+    const automated = await session.open('size=96x96&animate=0');
+    expect(await automated.page.$eval('#frame-stats', (el) => (el as HTMLElement).hidden)).toBe(true);
+    expect((await automated.page.evaluate(() => window.torusApp.state())).stats).toBe('0');
+    await automated.page.close();
   });
 });

@@ -32,10 +32,10 @@ const BASELINE = {
   specular: '1', shininess: '40', shadows: '1',
 };
 
-/** The named parameters on first load (headless Chromium does not prefer reduced motion). */
+/** The named parameters on first load (headless Chromium does not prefer reduced motion; under automation the frame-time display starts off). */
 const DEFAULT_NAMES: ReportedState = {
   view: 'shaded', pattern: 'checkered', filter: 'nearest', lightFrame: 'object', solver: 'robust',
-  texture: '1', aa: '1', animate: '1', stats: '1', specular: '1', shadows: '1',
+  texture: '1', aa: '1', animate: '1', stats: '0', specular: '1', shadows: '1',
 };
 
 const tally = { run: 0, passed: 0 };
