@@ -36,3 +36,13 @@ export function normalize(a: Vec3): Vec3 {
 export function angleDegrees(a: Vec3, b: Vec3): number {
   return (Math.atan2(length(cross(a, b)), dot(a, b)) * 180) / Math.PI;
 }
+
+/**
+ * Unit vector at `azimuth` degrees about +Y (0 towards +Z, 90 towards +X) and `elevation` degrees
+ * above the XZ plane: the contract's light direction and the orbit camera's offset.
+ */
+export function fromAzimuthElevation(azimuth: number, elevation: number): Vec3 {
+  const az = (azimuth * Math.PI) / 180;
+  const el = (elevation * Math.PI) / 180;
+  return [Math.cos(el) * Math.sin(az), Math.sin(el), Math.cos(el) * Math.cos(az)];
+}

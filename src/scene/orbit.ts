@@ -1,7 +1,7 @@
 // Orbit-camera maths for the pointer controls: the eye moves on a sphere around the target
 // (azimuth about +Y, elevation from the horizontal plane) and zooms along its line of sight.
 
-import { add, length, scale, sub, type Vec3 } from '../math/vec3';
+import { add, fromAzimuthElevation, length, scale, sub, type Vec3 } from '../math/vec3';
 
 /** Elevation stops short of the poles, where the contract's camera basis flips. */
 export const MAX_ELEVATION = 89;
@@ -25,9 +25,7 @@ export function orbitPose(eye: Vec3, target: Vec3): OrbitPose {
 }
 
 export function eyeFromPose(target: Vec3, pose: OrbitPose): Vec3 {
-  const az = (pose.azimuth * Math.PI) / 180;
-  const el = (pose.elevation * Math.PI) / 180;
-  return add(target, scale([Math.cos(el) * Math.sin(az), Math.sin(el), Math.cos(el) * Math.cos(az)], pose.distance));
+  return add(target, scale(fromAzimuthElevation(pose.azimuth, pose.elevation), pose.distance));
 }
 
 /** Turns the eye about the target by the given degrees, keeping clear of the poles. */

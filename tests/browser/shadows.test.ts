@@ -7,8 +7,7 @@ import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { Lighting, renderReference, renderReferenceShadows } from '../../src/math/reference-tracer';
 import { apply, transpose, worldFromObject } from '../../src/math/rotation';
-import type { Vec3 } from '../../src/math/vec3';
-import { lightDirection } from '../../src/scene/frame-values';
+import { fromAzimuthElevation, type Vec3 } from '../../src/math/vec3';
 import { BrowserSession, type AppPage } from './support/browser-session';
 import { OUTPUT_DIR, saveScreenshot } from './support/golden';
 import { readCanvas, writePng, type Image } from './support/images';
@@ -75,7 +74,7 @@ describe('self-shadowing against the float64 shadow mask', () => {
   for (const s of SCENES) {
     it(`${s.name}: ${s.what}`, async () => {
       const pose = worldFromObject(s.tilt, s.spin);
-      const light = lightDirection(s.light[0], s.light[1]);
+      const light = fromAzimuthElevation(s.light[0], s.light[1]);
       const toLight: Vec3 = s.lightFrame === 'object' ? light : apply(transpose(pose), light);
       const reference = renderReferenceShadows(s, toLight);
       const ambiguous = renderReference(s).ambiguous;

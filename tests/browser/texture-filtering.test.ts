@@ -8,8 +8,7 @@ import { resolve } from 'node:path';
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { ReferenceScene } from '../../src/math/reference-tracer';
-import type { Vec3 } from '../../src/math/vec3';
-import { lightDirection } from '../../src/scene/frame-values';
+import { fromAzimuthElevation, type Vec3 } from '../../src/math/vec3';
 import { FILTERS, type Filter } from '../../src/scene/state';
 import { BrowserSession, type AppPage } from './support/browser-session';
 import { OUTPUT_DIR, ROOT_DIR, saveScreenshot } from './support/golden';
@@ -120,7 +119,7 @@ describe('no seam where u or v wraps', () => {
 
   for (const view of SEAM_VIEWS) {
     it(`${view.name}: no line of outlier pixels in any filter mode`, async () => {
-      const reference = renderTexturedReference(scene(view), smooth, lightDirection(...LIGHT));
+      const reference = renderTexturedReference(scene(view), smooth, fromAzimuthElevation(...LIGHT));
       writePng(resolve(OUTPUT_DIR, 'filtering', `${view.name}.reference.png`), reference.image);
       for (const filter of FILTERS) {
         const image = await render(app.page, view, filter);
@@ -152,7 +151,7 @@ describe('aliasing', () => {
   for (const view of ALIASING_VIEWS) {
     it(`${view.name}: mipmapped modes alias least`, async () => {
       await app.page.evaluate(() => window.torusApp.set({ pattern: 'checkered' }));
-      const reference = renderTexturedReference(scene(view), checkered, lightDirection(...LIGHT));
+      const reference = renderTexturedReference(scene(view), checkered, fromAzimuthElevation(...LIGHT));
       writePng(resolve(OUTPUT_DIR, 'filtering', `${view.name}.reference.png`), reference.image);
       const meanError: Record<string, number> = {};
       for (const filter of FILTERS) {

@@ -3,7 +3,7 @@
 // the top of the tube, world scales 1e-3 to 1e3, tilted and spun, square and non-square canvases.
 
 import type { ReferenceScene } from '../../../src/math/reference-tracer';
-import type { Vec3 } from '../../../src/math/vec3';
+import { fromAzimuthElevation, scale, type Vec3 } from '../../../src/math/vec3';
 
 export interface StressScene extends ReferenceScene {
   readonly name: string;
@@ -50,9 +50,7 @@ function scene(spec: SceneSpec): StressScene {
 
 /** Unit direction from azimuth and elevation in degrees, times `distance`. */
 function from(distance: number, azimuth: number, elevation: number): Vec3 {
-  const az = (azimuth * Math.PI) / 180;
-  const el = (elevation * Math.PI) / 180;
-  return [distance * Math.cos(el) * Math.sin(az), distance * Math.sin(el), distance * Math.cos(el) * Math.cos(az)];
+  return scale(fromAzimuthElevation(azimuth, elevation), distance);
 }
 
 export const STRESS_SCENES: readonly StressScene[] = [
