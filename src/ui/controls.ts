@@ -3,6 +3,7 @@
 
 import type { Pattern } from '../app/pattern-library';
 import type { SceneState } from '../scene/state';
+import { fillOptions } from './select-options';
 
 export interface ControlledApp {
   getState(): SceneState;
@@ -17,16 +18,6 @@ export interface ControlElements {
   readonly texture: HTMLButtonElement;
   readonly pause: HTMLButtonElement;
   readonly reset: HTMLButtonElement;
-}
-
-export function fillPatternMenu(select: HTMLSelectElement, patterns: readonly Pattern[]): void {
-  const options = patterns.map((pattern) => {
-    const option = document.createElement('option');
-    option.value = pattern.name;
-    option.textContent = pattern.label;
-    return option;
-  });
-  select.replaceChildren(...options);
 }
 
 /** The pattern after the current one, wrapping round (the N shortcut). */
@@ -50,7 +41,7 @@ export function bindControls(app: ControlledApp, elements: ControlElements, repo
   const reflect = (state: SceneState): void => {
     const patterns = app.patterns.list();
     if (patterns.length !== listed) {
-      fillPatternMenu(pattern, patterns);
+      fillOptions(pattern, patterns.map(({ name, label }) => ({ value: name, label })));
       listed = patterns.length;
     }
     if (pattern.value !== state.pattern) pattern.value = state.pattern;

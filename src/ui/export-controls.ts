@@ -2,6 +2,7 @@
 // (within the device's limits), with a progress bar when it takes more than a moment.
 
 import type { Pixels } from '../gpu/canvas-readback';
+import { fillOptions } from './select-options';
 
 export interface ExportApp {
   readonly maxImageSize: number;
@@ -34,15 +35,8 @@ export async function encodePng(pixels: Pixels): Promise<Blob> {
 }
 
 export function fillExportSizes(select: HTMLSelectElement, maxSize: number): void {
-  const options = [['Canvas size', 'canvas'] as const, ...SIZES.filter(([, w, h]) => Math.max(w, h) <= maxSize).map(([label, w, h]) => [label, `${w}x${h}`] as const)];
-  select.replaceChildren(
-    ...options.map(([label, value]) => {
-      const option = document.createElement('option');
-      option.value = value;
-      option.textContent = label;
-      return option;
-    }),
-  );
+  const fitting = SIZES.filter(([, w, h]) => Math.max(w, h) <= maxSize).map(([label, w, h]) => ({ value: `${w}x${h}`, label }));
+  fillOptions(select, [{ value: 'canvas', label: 'Canvas size' }, ...fitting]);
 }
 
 export function bindExport(canvas: HTMLCanvasElement, elements: ExportElements, app: ExportApp, report: (error: unknown) => void): void {

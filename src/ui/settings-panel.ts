@@ -3,6 +3,7 @@
 // animation frame. No GPU calls here.
 
 import type { SceneState } from '../scene/state';
+import { fillOptions } from './select-options';
 import { SETTING_GROUPS, type ChoiceSetting, type ParamValues, type RangeSetting, type Setting, type SwitchSetting } from './settings-spec';
 
 export interface SettingsApp {
@@ -28,15 +29,23 @@ const format = (setting: RangeSetting, value: number) => `${value.toFixed(settin
 
 type Reflect = (state: SceneState) => void;
 
-function rangeControl(setting: RangeSetting, app: SettingsApp, report: (e: unknown) => void): [HTMLElement, Reflect] {
+/** A row holding `control` and its label, the label first unless `labelAfter` (a switch). */
+function labelledRow(setting: Setting, control: HTMLElement, labelAfter = false): HTMLElement {
   const row = document.createElement('div');
-  row.className = 'setting';
+  row.className = labelAfter ? 'setting switch' : 'setting';
+  control.id = `setting-${setting.id}`;
   const label = document.createElement('label');
-  label.htmlFor = `setting-${setting.id}`;
+  label.htmlFor = control.id;
   label.textContent = setting.label;
+  if (labelAfter) row.append(control, label);
+  else row.append(label, control);
+  return row;
+}
+
+function rangeControl(setting: RangeSetting, app: SettingsApp, report: (e: unknown) => void): [HTMLElement, Reflect] {
   const input = document.createElement('input');
   input.type = 'range';
-  input.id = `setting-${setting.id}`;
+  const row = labelledRow(setting, input);
   input.min = String(setting.log ? 0 : setting.min);
   input.max = String(setting.log ? LOG_STEPS : setting.max);
   input.step = String(setting.log ? 1 : (setting.step ?? 'any'));
@@ -52,7 +61,7 @@ function rangeControl(setting: RangeSetting, app: SettingsApp, report: (e: unkno
       app.set(setting.write(sliderValue(setting, Number(input.value)), app.getState())).catch(report);
     });
   });
-  row.append(label, input, output);
+  row.append(output);
   return [
     row,
     (state) => {
@@ -65,39 +74,22 @@ function rangeControl(setting: RangeSetting, app: SettingsApp, report: (e: unkno
 }
 
 function switchControl(setting: SwitchSetting, app: SettingsApp, report: (e: unknown) => void): [HTMLElement, Reflect] {
-  const row = document.createElement('div');
-  row.className = 'setting switch';
   const input = document.createElement('input');
   input.type = 'checkbox';
-  input.id = `setting-${setting.id}`;
-  const label = document.createElement('label');
-  label.htmlFor = input.id;
-  label.textContent = setting.label;
+  const row = labelledRow(setting, input, true);
   input.addEventListener('change', () => {
     app.set(setting.write(input.checked)).catch(report);
   });
-  row.append(input, label);
   return [row, (state) => void (input.checked = setting.read(state))];
 }
 
 function choiceControl(setting: ChoiceSetting, app: SettingsApp, report: (e: unknown) => void): [HTMLElement, Reflect] {
-  const row = document.createElement('div');
-  row.className = 'setting';
-  const label = document.createElement('label');
-  label.htmlFor = `setting-${setting.id}`;
-  label.textContent = setting.label;
   const select = document.createElement('select');
-  select.id = `setting-${setting.id}`;
-  for (const { value, label: text } of setting.options) {
-    const option = document.createElement('option');
-    option.value = value;
-    option.textContent = text;
-    select.append(option);
-  }
+  const row = labelledRow(setting, select);
+  fillOptions(select, setting.options);
   select.addEventListener('change', () => {
     app.set(setting.write(select.value)).catch(report);
   });
-  row.append(label, select);
   return [row, (state) => void (select.value = setting.read(state))];
 }
 

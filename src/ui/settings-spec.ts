@@ -3,7 +3,7 @@
 // within what the accuracy suite verifies.
 
 import { refitEye } from '../scene/orbit';
-import { FILTERS, LIGHT_FRAMES, SHININESS_RANGE, VIEWS, type SceneState } from '../scene/state';
+import { FILTERS, LIGHT_FRAMES, SHININESS_RANGE, VIEWS, wrapDegrees, type SceneState } from '../scene/state';
 
 export type ParamValues = Record<string, string>;
 
@@ -73,7 +73,15 @@ const speed = (id: string, label: string, key: 'spinSpeed' | 'tiltSpeed' | 'ligh
   write: (v) => ({ [key]: String(v) }),
 });
 
-const wrap = (a: number) => a - 360 * Math.round(a / 360);
+type Flag = 'specular' | 'shadows' | 'aa' | 'stats';
+const toggle = (id: string, label: string, key: Flag): SwitchSetting => ({
+  kind: 'switch',
+  id,
+  label,
+  read: (s) => s[key],
+  write: (on) => ({ [key]: on ? '1' : '0' }),
+});
+
 const choices = (list: readonly string[], labels: Record<string, string> = {}) => list.map((value) => ({ value, label: labels[value] ?? value }));
 
 export const SETTING_GROUPS: readonly SettingGroup[] = [
@@ -120,7 +128,7 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
         step: 1,
         unit: DEG,
         digits: 0,
-        read: (s) => wrap(s.light[0]),
+        read: (s) => wrapDegrees(s.light[0]),
         write: (v, s) => ({ light: `${v},${s.light[1]}` }),
       },
       {
@@ -143,7 +151,7 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
         read: (s) => s.lightFrame,
         write: (v) => ({ lightFrame: v }),
       },
-      { kind: 'switch', id: 'specular', label: 'Highlights', read: (s) => s.specular, write: (on) => ({ specular: on ? '1' : '0' }) },
+      toggle('specular', 'Highlights', 'specular'),
       {
         kind: 'range',
         id: 'shininess',
@@ -155,7 +163,7 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
         read: (s) => s.shininess,
         write: (v) => ({ shininess: String(Math.round(v)) }),
       },
-      { kind: 'switch', id: 'shadows', label: 'Shadows', read: (s) => s.shadows, write: (on) => ({ shadows: on ? '1' : '0' }) },
+      toggle('shadows', 'Shadows', 'shadows'),
     ],
   },
   {
@@ -163,8 +171,8 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
     settings: [
       { kind: 'choice', id: 'view', label: 'View', options: choices(VIEWS), read: (s) => s.view, write: (v) => ({ view: v }) },
       { kind: 'choice', id: 'filter', label: 'Filtering', options: choices(FILTERS), read: (s) => s.filter, write: (v) => ({ filter: v }) },
-      { kind: 'switch', id: 'aa', label: 'Anti-aliasing', read: (s) => s.aa, write: (on) => ({ aa: on ? '1' : '0' }) },
-      { kind: 'switch', id: 'stats', label: 'Frame time', read: (s) => s.stats, write: (on) => ({ stats: on ? '1' : '0' }) },
+      toggle('aa', 'Anti-aliasing', 'aa'),
+      toggle('stats', 'Frame time', 'stats'),
     ],
   },
 ];

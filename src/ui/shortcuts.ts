@@ -3,11 +3,19 @@
 
 import { nextPattern, toggleTexture, togglePlaying, type ControlledApp } from './controls';
 
-export const SHORTCUTS: readonly { key: string; label: string; what: string }[] = [
-  { key: ' ', label: 'Space', what: 'pause / play' },
-  { key: 't', label: 'T', what: 'texture on / off' },
-  { key: 'n', label: 'N', what: 'next pattern' },
-  { key: 'r', label: 'R', what: 'reset the view' },
+interface Shortcut {
+  /** `event.key`, lower case. */
+  readonly key: string;
+  readonly label: string;
+  readonly what: string;
+  run(app: ControlledApp): Promise<void>;
+}
+
+const SHORTCUTS: readonly Shortcut[] = [
+  { key: ' ', label: 'Space', what: 'pause / play', run: togglePlaying },
+  { key: 't', label: 'T', what: 'texture on / off', run: toggleTexture },
+  { key: 'n', label: 'N', what: 'next pattern', run: (app) => app.set({ pattern: nextPattern(app) }) },
+  { key: 'r', label: 'R', what: 'reset the view', run: (app) => app.resetView() },
 ];
 
 function inFormControl(target: EventTarget | null): boolean {
@@ -18,16 +26,10 @@ function inFormControl(target: EventTarget | null): boolean {
 export function bindShortcuts(app: ControlledApp, report: (error: unknown) => void): void {
   document.addEventListener('keydown', (event) => {
     if (event.defaultPrevented || event.ctrlKey || event.metaKey || event.altKey || inFormControl(event.target)) return;
-    const actions: Record<string, () => Promise<void>> = {
-      ' ': () => togglePlaying(app),
-      t: () => toggleTexture(app),
-      n: () => app.set({ pattern: nextPattern(app) }),
-      r: () => app.resetView(),
-    };
-    const action = actions[event.key.toLowerCase()];
-    if (!action) return;
+    const shortcut = SHORTCUTS.find(({ key }) => key === event.key.toLowerCase());
+    if (!shortcut) return;
     event.preventDefault();
-    action().catch(report);
+    shortcut.run(app).catch(report);
   });
 }
 
