@@ -31,19 +31,15 @@ fn primaryRay(pixel: vec2f, viewport: vec2f, tanHalfFov: vec2f,
   return TraceRay(planePoint - along * dir, dir, along - centre.x * stretch);
 }
 
-// Direction differentials of the primary ray through `pixel` (Igehy 1999): the unnormalised
+// Direction differentials of the primary ray along unit `dir` (Igehy 1999): the unnormalised
 // direction D = forward + sx·right + sy·up moves by right·2tan(fovX/2)/W per pixel along x and
-// by -up·2tan(fovY/2)/H along y; d(D/|D|) = (dD - d·(d·dD))/|D|.
-fn primaryRayDifferentials(pixel: vec2f, viewport: vec2f, tanHalfFov: vec2f,
+// by -up·2tan(fovY/2)/H along y; d(D/|D|) = (dD - dir·(dir·dD))/|D|, and 1/|D| = dir·forward.
+fn primaryRayDifferentials(dir: vec3f, viewport: vec2f, tanHalfFov: vec2f,
                            right: vec3f, up: vec3f, forward: vec3f) -> RayDifferentials {
-  let sx = (2.0 * pixel.x / viewport.x - 1.0) * tanHalfFov.x;
-  let sy = (1.0 - 2.0 * pixel.y / viewport.y) * tanHalfFov.y;
-  let unnormalised = forward + sx * right + sy * up;
-  let stretch = length(unnormalised);
-  let dir = unnormalised / stretch;
+  let inverseStretch = dot(dir, forward);
   let stepX = right * (2.0 * tanHalfFov.x / viewport.x);
   let stepY = up * (-2.0 * tanHalfFov.y / viewport.y);
-  return RayDifferentials((stepX - dir * dot(dir, stepX)) / stretch, (stepY - dir * dot(dir, stepY)) / stretch);
+  return RayDifferentials((stepX - dir * dot(dir, stepX)) * inverseStretch, (stepY - dir * dot(dir, stepY)) * inverseStretch);
 }
 
 // Move of the hit point for a change dDir of the direction of a ray from a fixed eye, `distance`

@@ -89,7 +89,7 @@ fn samplePicture(point: vec2f, footprint: f32) -> PixelSample {
     // Explicit gradients from ray differentials: no seam where u or v wraps, mip levels and
     // anisotropy chosen from the true footprint of the sample on the surface.
     let uv = torusUv(torusAngles(hitPos));
-    let differentials = primaryRayDifferentials(point, frame.viewportSize, vec2f(frame.tanHalfFovX, frame.tanHalfFovY),
+    let differentials = primaryRayDifferentials(ray.dir, frame.viewportSize, vec2f(frame.tanHalfFovX, frame.tanHalfFovY),
                                                 frame.cameraRight, frame.cameraUp, frame.cameraForward);
     let scale = footprint * frame.textureRepeat;
     let uvDx = torusUvChange(hitPos, surfaceStep(distance, ray.dir, differentials.dx, normal)) * scale;

@@ -1,6 +1,7 @@
 // Benchmark floor: a constant-colour full-screen pass to the same target, built once. The ray
 // tracer's frame time is reported as a multiple of this pass measured in the same browser.
 
+import { createFullscreenPipeline } from './fullscreen-pipeline';
 import { FLOOR_SHADER_PARTS, assembleShader, compileShader } from './shader-source';
 
 export class FloorRenderer {
@@ -8,14 +9,7 @@ export class FloorRenderer {
 
   static async create(device: GPUDevice, format: GPUTextureFormat): Promise<FloorRenderer> {
     const module = await compileShader(device, 'FloorRenderer.shader', assembleShader(FLOOR_SHADER_PARTS));
-    const pipeline = await device.createRenderPipelineAsync({
-      label: 'FloorRenderer.pipeline',
-      layout: 'auto',
-      vertex: { module, entryPoint: 'fullscreenVertex' },
-      fragment: { module, entryPoint: 'constantColourMain', targets: [{ format }] },
-      primitive: { topology: 'triangle-list' },
-    });
-    return new FloorRenderer(pipeline);
+    return new FloorRenderer(await createFullscreenPipeline(device, 'FloorRenderer.pipeline', module, 'constantColourMain', format));
   }
 
   encode(encoder: GPUCommandEncoder, target: GPUTextureView, timestampWrites?: GPURenderPassTimestampWrites): void {

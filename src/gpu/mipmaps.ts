@@ -2,6 +2,7 @@
 // 2×2 box filter of the one above in linear light (the views are sRGB). The pipeline and sampler
 // are built once; per-level views and bind groups exist only while a texture is being loaded.
 
+import { createFullscreenPipeline } from './fullscreen-pipeline';
 import { MIPMAP_SHADER_PARTS, assembleShader, compileShader } from './shader-source';
 
 /** Levels of a full chain down to 1×1. */
@@ -18,13 +19,7 @@ export class MipmapGenerator {
 
   static async create(device: GPUDevice, format: GPUTextureFormat): Promise<MipmapGenerator> {
     const module = await compileShader(device, 'MipmapGenerator.shader', assembleShader(MIPMAP_SHADER_PARTS));
-    const pipeline = await device.createRenderPipelineAsync({
-      label: 'MipmapGenerator.pipeline',
-      layout: 'auto',
-      vertex: { module, entryPoint: 'fullscreenVertex' },
-      fragment: { module, entryPoint: 'mipmapMain', targets: [{ format }] },
-      primitive: { topology: 'triangle-list' },
-    });
+    const pipeline = await createFullscreenPipeline(device, 'MipmapGenerator.pipeline', module, 'mipmapMain', format);
     const sampler = device.createSampler({ label: 'MipmapGenerator.sampler', minFilter: 'linear', magFilter: 'linear' });
     return new MipmapGenerator(device, pipeline, sampler);
   }

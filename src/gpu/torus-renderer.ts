@@ -103,12 +103,12 @@ export class TorusRenderer {
       ? [{ view: targets.distanceView, loadOp: options.keep ? 'load' : 'clear', storeOp: 'store', clearValue: { r: -1, g: 0, b: 0, a: 0 } }]
       : [];
     const group = this.bindGroup(texture, plan.filter);
-    const antialiased = targets && pipelines.supersampled && traced;
+    const supersampling = traced && targets && pipelines.supersampled ? { targets, pipeline: pipelines.supersampled } : null;
     const primary = encoder.beginRenderPass({
       label: 'TorusRenderer.primary',
       colorAttachments: [colour, ...distance],
       ...(timestamps
-        ? { timestampWrites: { querySet: timestamps.querySet, beginningOfPassWriteIndex: timestamps.beginningOfPassWriteIndex, ...(antialiased ? {} : { endOfPassWriteIndex: timestamps.endOfPassWriteIndex }) } }
+        ? { timestampWrites: { querySet: timestamps.querySet, beginningOfPassWriteIndex: timestamps.beginningOfPassWriteIndex, ...(supersampling ? {} : { endOfPassWriteIndex: timestamps.endOfPassWriteIndex }) } }
         : {}),
     });
     if (traced) {
@@ -118,18 +118,19 @@ export class TorusRenderer {
       primary.draw(3);
     }
     primary.end();
-    if (!antialiased || !targets || !pipelines.supersampled) return;
-    targets.prepare(box);
-    this.edges.encode(encoder, targets, box);
+    if (!supersampling) return;
+    const { targets: edgeTargets, pipeline } = supersampling;
+    edgeTargets.prepare(box);
+    this.edges.encode(encoder, edgeTargets, box);
     const supersampled = encoder.beginRenderPass({
       label: 'TorusRenderer.supersampled',
       colorAttachments: [{ view: target, loadOp: 'load', storeOp: 'store' }],
       ...(timestamps ? { timestampWrites: { querySet: timestamps.querySet, endOfPassWriteIndex: timestamps.endOfPassWriteIndex } } : {}),
     });
-    supersampled.setPipeline(pipelines.supersampled);
+    supersampled.setPipeline(pipeline);
     supersampled.setBindGroup(0, group);
-    supersampled.setBindGroup(1, targets.quadGroup);
-    supersampled.drawIndirect(targets.list, 0);
+    supersampled.setBindGroup(1, edgeTargets.quadGroup);
+    supersampled.drawIndirect(edgeTargets.list, 0);
     supersampled.end();
   }
 

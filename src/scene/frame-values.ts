@@ -1,9 +1,9 @@
 // Everything one frame's uniforms hold, derived in double precision from the scene state, the
 // animated time and the drawing-buffer size.
 
-import { apply, transpose, worldFromObject } from '../math/rotation';
-import type { Vec3 } from '../math/vec3';
-import { cameraBasis, fittedEye, traceFrame } from './camera';
+import { apply, transpose, worldFromObject, type Mat3 } from '../math/rotation';
+import { fromAzimuthElevation, type Vec3 } from '../math/vec3';
+import { cameraBasis, fittedEye, traceFrame, type CameraBasis } from './camera';
 import type { FrameValues } from './frame-uniforms';
 import { ALBEDO, AMBIENT, BACKGROUND, textureRepeat } from './look';
 import { encodeSrgbColour } from './colour';
@@ -19,13 +19,6 @@ export function resolveEye(state: SceneState, aspect: number): Vec3 {
   );
 }
 
-/** Unit vector towards the light for (azimuth, elevation) in degrees, as in the contract. */
-export function lightDirection(azimuth: number, elevation: number): Vec3 {
-  const az = (azimuth * Math.PI) / 180;
-  const el = (elevation * Math.PI) / 180;
-  return [Math.cos(el) * Math.sin(az), Math.sin(el), Math.cos(el) * Math.cos(az)];
-}
-
 /** One frame of the torus pass: its uniforms, shader variant, traced rectangle and clear colour. */
 export interface FramePlan {
   readonly values: FrameValues;
@@ -38,19 +31,13 @@ export interface FramePlan {
 }
 
 export function framePlan(state: SceneState, seconds: number, width: number, height: number): FramePlan {
-  const values = frameValues(state, seconds, width, height);
-  const eye = resolveEye(state, width / height);
+  const view = frameView(state, seconds, width / height);
+  const values = valuesOf(state, view, width, height);
   // The baseline is traced as published, over the whole frame, so that its misses count too.
-  const rect = state.solver === 'classic' ? { x: 0, y: 0, width, height } : torusScreenRect(
-    cameraBasis(eye, state.target),
-    eye,
-    values.worldFromObject,
-    state.majorRadius,
-    state.minorRadius,
-    state.fov,
-    width,
-    height,
-  );
+  const rect =
+    state.solver === 'classic'
+      ? { x: 0, y: 0, width, height }
+      : torusScreenRect(view.basis, view.eye, view.worldFromObject, state.majorRadius, state.minorRadius, state.fov, width, height);
   return { values, variant: shaderVariant(state), rect, clear: missColour(state), filter: state.filter };
 }
 
@@ -67,12 +54,27 @@ export function missColour(state: SceneState): [number, number, number, number] 
 }
 
 export function frameValues(state: SceneState, seconds: number, width: number, height: number): FrameValues {
+  return valuesOf(state, frameView(state, seconds, width / height), width, height);
+}
+
+/** The camera and the torus's pose of one frame, shared by its uniforms and its screen bound. */
+interface FrameView {
+  readonly eye: Vec3;
+  readonly basis: CameraBasis;
+  readonly worldFromObject: Mat3;
+  readonly light: readonly [number, number];
+}
+
+function frameView(state: SceneState, seconds: number, aspect: number): FrameView {
   const pose = poseAt(state, seconds);
-  const pose3 = worldFromObject(pose.tilt, pose.spin);
-  const aspect = width / height;
   const eye = resolveEye(state, aspect);
-  const trace = traceFrame(cameraBasis(eye, state.target), eye, pose3, state.majorRadius, state.fov, aspect);
-  const light = lightDirection(pose.light[0], pose.light[1]);
+  return { eye, basis: cameraBasis(eye, state.target), worldFromObject: worldFromObject(pose.tilt, pose.spin), light: pose.light };
+}
+
+function valuesOf(state: SceneState, view: FrameView, width: number, height: number): FrameValues {
+  const pose3 = view.worldFromObject;
+  const trace = traceFrame(view.basis, view.eye, pose3, state.majorRadius, state.fov, width / height);
+  const light = fromAzimuthElevation(view.light[0], view.light[1]);
   const lightInObject = state.lightFrame === 'object' ? light : apply(transpose(pose3), light);
   return {
     cameraRight: trace.right,
