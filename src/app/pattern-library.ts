@@ -63,11 +63,6 @@ export class PatternLibrary {
     return { pattern, image };
   }
 
-  /** Built-in patterns and user images alike, in menu order. */
-  get count(): number {
-    return this.patterns.length;
-  }
-
   /** Forgets every texture (after a device loss they belong to a dead device). */
   forgetTextures(): void {
     this.textures.clear();

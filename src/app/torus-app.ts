@@ -50,9 +50,8 @@ export class TorusApp {
   async start(): Promise<void> {
     this.gpu = await this.createScene();
     this.state = this.validate(this.state, this.state);
-    const maxSide = Math.min(MAX_CANVAS_SIZE, this.gpu.maxTextureSize);
     const sized = new Promise<void>((resolve) => {
-      this.sizer = new CanvasSizer(this.canvas, maxSide, () => {
+      this.sizer = new CanvasSizer(this.canvas, this.maxCanvasSide(), () => {
         resolve();
         this.requestRender();
       });
@@ -111,7 +110,6 @@ export class TorusApp {
     await this.ready().loseForTest();
     await this.recovery;
   }
-
 
   getState(): SceneState {
     return this.state;
@@ -173,7 +171,8 @@ export class TorusApp {
   async addImage(image: Blob, fileName: string): Promise<string> {
     await this.recovery;
     const { pattern } = await this.patterns.addImage(this.ready().uploader, image, fileName);
-    for (const listener of this.listeners) listener(this.state);
+    // The menu lists the new pattern before the state moves to it.
+    this.announce(this.state);
     await this.set({ pattern: pattern.name });
     return pattern.name;
   }
@@ -232,7 +231,7 @@ export class TorusApp {
     const previous = this.state;
     if (next.animate) this.clock.start();
     this.state = next;
-    for (const listener of this.listeners) listener(next);
+    this.announce(next);
     const waits: Promise<unknown>[] = [];
     if (this.gpu) {
       if (variantKey(shaderVariant(next)) !== variantKey(shaderVariant(previous))) {
@@ -252,8 +251,17 @@ export class TorusApp {
   private validate(state: SceneState, base: SceneState): SceneState {
     return usableState(state, base, {
       hasPattern: (name) => this.patterns.has(name),
-      maxCanvasSide: Math.min(MAX_CANVAS_SIZE, this.gpu?.maxTextureSize ?? MAX_CANVAS_SIZE),
+      maxCanvasSide: this.maxCanvasSide(),
     });
+  }
+
+  /** The contract's 4096, or the device's texture limit where that is lower. */
+  private maxCanvasSide(): number {
+    return Math.min(MAX_CANVAS_SIZE, this.maxImageSize);
+  }
+
+  private announce(state: SceneState): void {
+    for (const listener of this.listeners) listener(state);
   }
 
   private foldPose(state: SceneState): SceneState {

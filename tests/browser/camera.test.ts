@@ -5,7 +5,7 @@ import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { orbitPose } from '../../src/scene/orbit';
 import type { Vec3 } from '../../src/math/vec3';
-import { BrowserSession, type AppPage } from './support/browser-session';
+import { appState, afterTwoFrames, BrowserSession, type AppPage } from './support/browser-session';
 import { readCanvas } from './support/images';
 
 let session: BrowserSession;
@@ -17,9 +17,7 @@ beforeAll(async () => {
 });
 afterAll(async () => session?.close());
 
-const state = (page: Page) => page.evaluate(() => window.torusApp.state());
-const eyeOf = async (page: Page): Promise<Vec3> => (await state(page)).eye!.split(',').map(Number) as unknown as Vec3;
-const settle = (page: Page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const eyeOf = async (page: Page): Promise<Vec3> => (await appState(page)).eye!.split(',').map(Number) as unknown as Vec3;
 
 async function canvasCentre(page: Page): Promise<{ x: number; y: number }> {
   const box = await (await page.$('#view'))!.boundingBox();
@@ -35,7 +33,7 @@ describe('camera', () => {
     await app.page.mouse.down();
     for (let k = 1; k <= 10; k++) await app.page.mouse.move(x - 10 * k, y + 4 * k);
     await app.page.mouse.up();
-    await settle(app.page);
+    await afterTwoFrames(app.page);
     const after = orbitPose(await eyeOf(app.page), [0, 0, 0]);
     expect(after.azimuth - before.azimuth).toBeCloseTo(100 * 0.4, 0);
     expect(after.elevation - before.elevation).toBeCloseTo(40 * 0.4, 0);
@@ -49,11 +47,11 @@ describe('camera', () => {
     const { x, y } = await canvasCentre(app.page);
     await app.page.mouse.move(x, y);
     await app.page.mouse.wheel({ deltaY: 200 });
-    await settle(app.page);
+    await afterTwoFrames(app.page);
     const out = orbitPose(await eyeOf(app.page), [0, 0, 0]).distance;
     expect(out / before).toBeCloseTo(Math.exp(200 * 0.0015), 2);
     await app.page.mouse.wheel({ deltaY: -400 });
-    await settle(app.page);
+    await afterTwoFrames(app.page);
     expect(orbitPose(await eyeOf(app.page), [0, 0, 0]).distance / out).toBeCloseTo(Math.exp(-400 * 0.0015), 2);
   });
 
@@ -72,7 +70,7 @@ describe('camera', () => {
     await touch('touchStart', 40);
     for (let spread = 50; spread <= 120; spread += 10) await touch('touchMove', spread);
     await touch('touchEnd', 0);
-    await settle(app.page);
+    await afterTwoFrames(app.page);
     const after = orbitPose(await eyeOf(app.page), [0, 0, 0]).distance;
     expect(after / before).toBeCloseTo(40 / 120, 1);
   });
@@ -80,7 +78,7 @@ describe('camera', () => {
   it('resets the view on double-click, after which the camera is fitted again', async () => {
     const { x, y } = await canvasCentre(app.page);
     await app.page.mouse.click(x, y, { count: 2 });
-    await settle(app.page);
+    await afterTwoFrames(app.page);
     // The address follows a moment later (it is replaced at most every 200 ms).
     await app.page.waitForFunction(() => !new URLSearchParams(location.search).has('eye'), { timeout: 5000 });
     const fitted = orbitPose(await eyeOf(app.page), [0, 0, 0]);
@@ -98,38 +96,38 @@ describe('keyboard shortcuts', () => {
   it('Space plays and pauses, T toggles the texture, N picks the next pattern', async () => {
     await app.page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
     await app.page.keyboard.press('Space');
-    expect((await state(app.page)).animate).toBe('1');
+    expect((await appState(app.page)).animate).toBe('1');
     expect(await app.page.$eval('#pause', (b) => b.textContent)).toBe('Pause');
     await app.page.keyboard.press('Space');
-    expect((await state(app.page)).animate).toBe('0');
-    const texture = (await state(app.page)).texture;
+    expect((await appState(app.page)).animate).toBe('0');
+    const texture = (await appState(app.page)).texture;
     await app.page.keyboard.press('t');
-    expect((await state(app.page)).texture).toBe(texture === '1' ? '0' : '1');
+    expect((await appState(app.page)).texture).toBe(texture === '1' ? '0' : '1');
     await app.page.keyboard.press('KeyT');
-    expect((await state(app.page)).texture).toBe(texture);
-    const pattern = (await state(app.page)).pattern;
+    expect((await appState(app.page)).texture).toBe(texture);
+    const pattern = (await appState(app.page)).pattern;
     await app.page.keyboard.press('n');
-    expect((await state(app.page)).pattern).not.toBe(pattern);
+    expect((await appState(app.page)).pattern).not.toBe(pattern);
   });
 
   it('R resets a moved view', async () => {
     await app.page.evaluate(() => window.torusApp.set({ eye: '5,5,5' }));
     await app.page.keyboard.press('r');
-    await settle(app.page);
+    await afterTwoFrames(app.page);
     expect(orbitPose(await eyeOf(app.page), [0, 0, 0]).azimuth).toBeCloseTo(0, 6);
   });
 
   it('ignores them while a form control has focus', async () => {
     await app.page.focus('#setting-view');
-    const before = await state(app.page);
+    const before = await appState(app.page);
     await app.page.keyboard.press('t');
     await app.page.keyboard.press('n');
-    const after = await state(app.page);
+    const after = await appState(app.page);
     expect([after.texture, after.pattern]).toEqual([before.texture, before.pattern]);
     await app.page.focus('#texture');
     await app.page.keyboard.press('Space');
-    expect((await state(app.page)).animate, 'Space presses the focused button, it does not pause').toBe(before.animate);
-    expect((await state(app.page)).texture).not.toBe(before.texture);
+    expect((await appState(app.page)).animate, 'Space presses the focused button, it does not pause').toBe(before.animate);
+    expect((await appState(app.page)).texture).not.toBe(before.texture);
   });
 
   it('caused no page or console errors', () => {

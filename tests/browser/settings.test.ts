@@ -6,7 +6,7 @@ import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { orbitPose } from '../../src/scene/orbit';
 import type { Vec3 } from '../../src/math/vec3';
-import { BrowserSession, type AppPage } from './support/browser-session';
+import { appState, afterTwoFrames, BrowserSession, type AppPage } from './support/browser-session';
 
 let session: BrowserSession;
 let app: AppPage;
@@ -17,20 +17,18 @@ beforeAll(async () => {
 });
 afterAll(async () => session?.close());
 
-const state = (page: Page) => page.evaluate(() => window.torusApp.state());
-const settle = (page: Page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
 async function press(page: Page, selector: string, key: 'ArrowRight' | 'ArrowLeft' | 'End' | 'Home', times = 1) {
   await page.focus(selector);
   for (let k = 0; k < times; k++) await page.keyboard.press(key);
-  await settle(page);
+  await afterTwoFrames(page);
 }
 
 describe('shape sliders', () => {
   it('grow R with the keyboard, keeping r/R and the framing', async () => {
-    const before = await state(app.page);
+    const before = await appState(app.page);
     await press(app.page, '#setting-major-radius', 'ArrowRight', 100);
-    const after = await state(app.page);
+    const after = await appState(app.page);
     const [R0, r0, R1, r1] = [before.R, before.r, after.R, after.r].map(Number) as [number, number, number, number];
     expect(R1).toBeGreaterThan(R0 * 1.5);
     expect(r1 / R1).toBeCloseTo(r0 / R0, 9);
@@ -42,10 +40,10 @@ describe('shape sliders', () => {
 
   it('keep r/R within [0.002, 0.95] at both ends of the tube slider', async () => {
     await press(app.page, '#setting-tube-ratio', 'End');
-    let s = await state(app.page);
+    let s = await appState(app.page);
     expect(Number(s.r) / Number(s.R)).toBeCloseTo(0.95, 9);
     await press(app.page, '#setting-tube-ratio', 'Home');
-    s = await state(app.page);
+    s = await appState(app.page);
     expect(Number(s.r) / Number(s.R)).toBeCloseTo(0.002, 9);
     await app.page.evaluate(() => window.torusApp.set({ R: '1', r: '0.4', eye: '0,2,4' }));
   });
@@ -56,31 +54,31 @@ describe('motion and light', () => {
     const slider = (await app.page.$('#setting-spin-speed'))!;
     const box = (await slider.boundingBox())!;
     await app.page.mouse.click(box.x + box.width - 2, box.y + box.height / 2);
-    await settle(app.page);
-    expect(Number((await state(app.page)).spinSpeed)).toBeGreaterThan(150);
+    await afterTwoFrames(app.page);
+    expect(Number((await appState(app.page)).spinSpeed)).toBeGreaterThan(150);
   });
 
   it('set the light direction and frame, highlights and shadows', async () => {
     await press(app.page, '#setting-light-elevation', 'ArrowLeft', 10);
-    expect((await state(app.page)).light).toBe('50,30');
+    expect((await appState(app.page)).light).toBe('50,30');
     await app.page.select('#setting-light-frame', 'world');
-    expect((await state(app.page)).lightFrame).toBe('world');
+    expect((await appState(app.page)).lightFrame).toBe('world');
     await app.page.click('#setting-specular');
-    expect((await state(app.page)).specular).toBe('0');
+    expect((await appState(app.page)).specular).toBe('0');
     await app.page.focus('#setting-shadows');
     await app.page.keyboard.press('Space');
-    expect((await state(app.page)).shadows).toBe('0');
+    expect((await appState(app.page)).shadows).toBe('0');
   });
 
   it('set the view, the filtering and anti-aliasing', async () => {
     await app.page.focus('#setting-view');
     await app.page.keyboard.press('ArrowDown');
-    expect((await state(app.page)).view).toBe('normal');
+    expect((await appState(app.page)).view).toBe('normal');
     await app.page.select('#setting-filter', 'trilinear');
-    expect((await state(app.page)).filter).toBe('trilinear');
-    const aa = (await state(app.page)).aa;
+    expect((await appState(app.page)).filter).toBe('trilinear');
+    const aa = (await appState(app.page)).aa;
     await app.page.click('#setting-aa');
-    expect((await state(app.page)).aa).toBe(aa === '1' ? '0' : '1');
+    expect((await appState(app.page)).aa).toBe(aa === '1' ? '0' : '1');
   });
 
   it('follow the state when it changes elsewhere', async () => {
@@ -96,13 +94,13 @@ describe('prefers-reduced-motion', () => {
     const still = await session.open('size=64x64', {
       beforeNavigation: (page) => page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]),
     });
-    expect((await state(still.page)).animate).toBe('0');
+    expect((await appState(still.page)).animate).toBe('0');
     expect(await still.page.$eval('#pause', (b) => b.textContent)).toBe('Play');
     await still.page.close();
     const moving = await session.open('size=64x64&animate=1', {
       beforeNavigation: (page) => page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]),
     });
-    expect((await state(moving.page)).animate).toBe('1');
+    expect((await appState(moving.page)).animate).toBe('1');
     await moving.page.close();
   });
 });

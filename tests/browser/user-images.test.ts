@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { BrowserSession, type AppPage } from './support/browser-session';
+import { appState, BrowserSession, type AppPage } from './support/browser-session';
 import { saveScreenshot } from './support/golden';
 import { pixelAt, readCanvas, type Image } from './support/images';
 import { hugePng, imageFixtures, pngBytes } from './support/image-files';
@@ -20,7 +20,6 @@ beforeAll(async () => {
 });
 afterAll(async () => session?.close());
 
-const state = (page: Page) => page.evaluate(() => window.torusApp.state());
 const notices = (page: Page) => page.$$eval('#notices li span', (list) => list.map((n) => n.textContent ?? ''));
 
 async function upload(page: Page, path: string): Promise<void> {
@@ -53,7 +52,7 @@ const greenish = ([r, g, b]: [number, number, number]) => g > 90 && g > 2 * r &&
 describe('a good image', () => {
   it('joins the pattern menu and shows on the torus', async () => {
     await upload(app.page, files.good);
-    await until(async () => (await state(app.page)).pattern === 'image-1', 'the image to be chosen');
+    await until(async () => (await appState(app.page)).pattern === 'image-1', 'the image to be chosen');
     const options = await app.page.$$eval('#pattern option', (list) => list.map((o) => o.textContent));
     expect(options).toEqual(['Checkered', 'Geometric', 'Waves', 'stripes.png']);
     expect(await app.page.$eval('#pattern', (s) => (s as HTMLSelectElement).value)).toBe('image-1');
@@ -75,12 +74,12 @@ describe('images that cannot be used', () => {
   for (const [what, key, message] of broken) {
     it(`${what}: says why and keeps the texture`, async () => {
       const before = await readCanvas(app.page);
-      const pattern = (await state(app.page)).pattern;
+      const pattern = (await appState(app.page)).pattern;
       const count = (await notices(app.page)).length;
       await upload(app.page, files[key]);
       await until(async () => (await notices(app.page)).some((n) => message.test(n)), `a notice matching ${message}`);
       expect((await notices(app.page)).length).toBeGreaterThan(Math.min(count, 3));
-      expect((await state(app.page)).pattern).toBe(pattern);
+      expect((await appState(app.page)).pattern).toBe(pattern);
       const after = await readCanvas(app.page);
       expect(Buffer.compare(Buffer.from(before.data), Buffer.from(after.data))).toBe(0);
       expect(await app.page.$$eval('#pattern option', (list) => list.length)).toBe(4);
@@ -95,19 +94,19 @@ describe('images that cannot be used', () => {
 describe('an image wider than the GPU allows', () => {
   it('is scaled down to fit, and says so', async () => {
     await upload(app.page, files.wide);
-    await until(async () => (await state(app.page)).pattern === 'image-2', 'the wide image to be chosen');
+    await until(async () => (await appState(app.page)).pattern === 'image-2', 'the wide image to be chosen');
     expect((await notices(app.page)).join('\n')).toMatch(/9000×8, larger than this GPU allows \(8192\); it was scaled down/);
   });
 });
 
 describe('a 16000 × 16000 PNG', () => {
   it('is scaled down to fit and said so, or refused with a message, the texture kept', async () => {
-    const before = (await state(app.page)).pattern;
+    const before = (await appState(app.page)).pattern;
     const count = await app.page.$$eval('#pattern option', (list) => list.length);
     await upload(app.page, hugePng());
     await until(async () => (await notices(app.page)).some((n) => /huge-16000\.png/.test(n) || /16000×16000/.test(n)), 'a notice about the huge image');
     const said = (await notices(app.page)).join('\n');
-    const pattern = (await state(app.page)).pattern;
+    const pattern = (await appState(app.page)).pattern;
     console.log(`16000 × 16000 PNG: ${pattern === before ? 'refused' : 'scaled down'}; the page said: ${said.split('\n').pop()}`);
     if (pattern === before) {
       expect(said).toMatch(/huge-16000\.png (could not be decoded|is too large)/);
@@ -147,14 +146,14 @@ describe('drop and paste', () => {
   it('takes an image dropped on the page', async () => {
     const name = await nextImage(app.page);
     await deliver(app.page, 'drop', 'dropped.png');
-    await until(async () => (await state(app.page)).pattern === name, 'the dropped image');
+    await until(async () => (await appState(app.page)).pattern === name, 'the dropped image');
     expect(await app.page.$$eval('#pattern option', (list) => list.map((o) => o.textContent))).toContain('dropped.png');
   });
 
   it('takes a pasted image', async () => {
     const name = await nextImage(app.page);
     await deliver(app.page, 'paste', 'pasted.png');
-    await until(async () => (await state(app.page)).pattern === name, 'the pasted image');
+    await until(async () => (await appState(app.page)).pattern === name, 'the pasted image');
     const image = await readCanvas(app.page);
     expect(countColour(image, greenish)).toBeGreaterThan(1000);
   });

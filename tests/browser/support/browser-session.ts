@@ -36,6 +36,13 @@ export function chromiumPath(): string {
   return path;
 }
 
+/** What torusApp.state() reports on `page`. */
+export const appState = (page: Page) => page.evaluate(() => window.torusApp.state());
+
+/** Resolves two animation frames later, when input the page was sent has reached the app's state. */
+export const afterTwoFrames = (page: Page) =>
+  page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+
 export interface AppPage {
   readonly page: Page;
   /** Unexpected page errors and console errors so far. */
