@@ -48,7 +48,14 @@ export default tseslint.config(
   {
     files: ['src/main.ts'],
     rules: {
-      'no-restricted-imports': ['error', { patterns: [{ group: ['**/tests/*', '**/scripts/*'], message: 'What ships never imports test or script code.' }] }],
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            { group: ['**/tests/*', '**/scripts/*'], message: 'What ships never imports test or script code.' },
+          ],
+        },
+      ],
     },
   },
   {

@@ -72,7 +72,15 @@ async function measureFrames(session: BrowserSession, size: number, scene: (type
   const floorMs = median(times.floor);
   const oursMs = median(times.ours);
   const classicMs = median(times.classic);
-  return { size, scene: scene.name, floorMs, oursMs, classicMs, oursOverFloor: oursMs / floorMs, oursOverClassic: oursMs / classicMs };
+  return {
+    size,
+    scene: scene.name,
+    floorMs,
+    oursMs,
+    classicMs,
+    oursOverFloor: oursMs / floorMs,
+    oursOverClassic: oursMs / classicMs,
+  };
 }
 
 /** The default scene with one setting changed at a time: what each feature costs. */
@@ -156,17 +164,26 @@ async function measureSolvers(session: BrowserSession) {
   const rays = width * height;
   const oursMs = median(result.ours);
   const classicMs = median(result.classic);
-  return { rays, timing: result.timing, oursMs, classicMs, oursRaysPerSecond: rays / (oursMs / 1000), classicRaysPerSecond: rays / (classicMs / 1000) };
+  return {
+    rays,
+    timing: result.timing,
+    oursMs,
+    classicMs,
+    oursRaysPerSecond: rays / (oursMs / 1000),
+    classicRaysPerSecond: rays / (classicMs / 1000),
+  };
 }
 
 async function measureFirstFrame(session: BrowserSession): Promise<number> {
   const samples: number[] = [];
   for (let k = 0; k < 3; k++) {
     const app = await session.open('', { waitReady: false });
-    samples.push(await app.page.evaluate(async () => {
-      await window.torusApp.ready;
-      return performance.now();
-    }));
+    samples.push(
+      await app.page.evaluate(async () => {
+        await window.torusApp.ready;
+        return performance.now();
+      }),
+    );
     await app.page.close();
   }
   return median(samples);
@@ -182,25 +199,36 @@ function productionJsGzipBytes(): number {
 const session = await BrowserSession.start();
 try {
   const version = await session.browser.version();
-  console.log(`Benchmark (${quick ? 'quick' : 'full'}): ${version}, WebGPU on SwiftShader, ${ROUNDS} interleaved rounds after ${WARM_UP} warm-up.`);
+  console.log(
+    `Benchmark (${quick ? 'quick' : 'full'}): ${version}, WebGPU on SwiftShader, ${ROUNDS} interleaved rounds after ${WARM_UP} warm-up.`,
+  );
   console.log('Method: median GPU time per frame from timestamp queries; floor = constant-colour full-screen pass;');
-  console.log('baseline = classic closed-form solver (solver=classic), both in the same page, interleaved with ours.\n');
+  console.log(
+    'baseline = classic closed-form solver (solver=classic), both in the same page, interleaved with ours.\n',
+  );
   const frames: FrameRow[] = [];
   for (const size of SIZES) for (const scene of SCENES) frames.push(await measureFrames(session, size, scene));
   console.log('| size | scene | floor ms | ours ms | classic ms | ours / floor | ours / classic |');
   console.log('|---|---|---:|---:|---:|---:|---:|');
   for (const r of frames) {
-    console.log(`| ${r.size}² | ${r.scene} | ${r.floorMs.toFixed(2)} | ${r.oursMs.toFixed(2)} | ${r.classicMs.toFixed(2)} | ${r.oursOverFloor.toFixed(2)} | ${r.oursOverClassic.toFixed(2)} |`);
+    console.log(
+      `| ${r.size}² | ${r.scene} | ${r.floorMs.toFixed(2)} | ${r.oursMs.toFixed(2)} | ${r.classicMs.toFixed(2)} | ${r.oursOverFloor.toFixed(2)} | ${r.oursOverClassic.toFixed(2)} |`,
+    );
   }
   const features = await measureFeatures(session, SIZES[0] ?? 512);
   console.log(`\nWhat each feature costs (${SIZES[0]}², default scene, one setting changed at a time):`);
   console.log('| setting | ms | / floor | / defaults |');
   console.log('|---|---:|---:|---:|');
-  for (const f of features) console.log(`| ${f.feature} | ${f.ms.toFixed(2)} | ${f.overFloor.toFixed(2)} | ${f.overDefaults.toFixed(2)} |`);
+  for (const f of features)
+    console.log(`| ${f.feature} | ${f.ms.toFixed(2)} | ${f.overFloor.toFixed(2)} | ${f.overDefaults.toFixed(2)} |`);
   const solvers = await measureSolvers(session);
   console.log(`\nSolver alone (compute pass, ${solvers.rays} rays of the default view, ${solvers.timing}):`);
-  console.log(`  ours    ${solvers.oursMs.toFixed(2)} ms = ${(solvers.oursRaysPerSecond / 1e6).toFixed(1)} M intersections/s`);
-  console.log(`  classic ${solvers.classicMs.toFixed(2)} ms = ${(solvers.classicRaysPerSecond / 1e6).toFixed(1)} M intersections/s`);
+  console.log(
+    `  ours    ${solvers.oursMs.toFixed(2)} ms = ${(solvers.oursRaysPerSecond / 1e6).toFixed(1)} M intersections/s`,
+  );
+  console.log(
+    `  classic ${solvers.classicMs.toFixed(2)} ms = ${(solvers.classicRaysPerSecond / 1e6).toFixed(1)} M intersections/s`,
+  );
   const firstFrameMs = await measureFirstFrame(session);
   const jsGzipBytes = productionJsGzipBytes();
   console.log(`\nNavigation to first frame (torusApp.ready, median of 3): ${firstFrameMs.toFixed(0)} ms`);

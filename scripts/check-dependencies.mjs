@@ -35,9 +35,12 @@ const runtime = RUNTIME_FIELDS.flatMap((field) => {
   const value = manifest[field] ?? {};
   return (Array.isArray(value) ? value : Object.keys(value)).map((name) => ({ name, field }));
 });
-console.log(`runtime dependencies in package.json: ${runtime.length ? runtime.map((d) => `${d.name} (${d.field})`).join(', ') : 'none'}`);
+console.log(
+  `runtime dependencies in package.json: ${runtime.length ? runtime.map((d) => `${d.name} (${d.field})`).join(', ') : 'none'}`,
+);
 for (const { name, field } of runtime) {
-  if (!ALLOWED_RUNTIME_DEPENDENCIES.includes(name)) failures.push(`${name} (${field}) is not in ALLOWED_RUNTIME_DEPENDENCIES`);
+  if (!ALLOWED_RUNTIME_DEPENDENCIES.includes(name))
+    failures.push(`${name} (${field}) is not in ALLOWED_RUNTIME_DEPENDENCIES`);
 }
 
 // The registry: with no runtime package npm audit asks it nothing, so ask it directly.
@@ -55,11 +58,14 @@ try {
 }
 const counts = report?.metadata?.vulnerabilities;
 if (report && (report.error || !counts)) {
-  const why = [report.message, report.error?.summary, report.error?.code].filter(Boolean).join('; ') || firstLines(audit.stderr);
+  const why =
+    [report.message, report.error?.summary, report.error?.code].filter(Boolean).join('; ') || firstLines(audit.stderr);
   failures.push(`npm audit could not get advisories from the registry: ${why}`);
 } else if (counts) {
   console.log(`npm audit --omit=dev: ${SEVERITIES.map((s) => `${counts[s] ?? 0} ${s}`).join(', ')}`);
-  const flagged = Object.entries(report.vulnerabilities ?? {}).filter(([, finding]) => FAILING_SEVERITIES.includes(finding.severity));
+  const flagged = Object.entries(report.vulnerabilities ?? {}).filter(([, finding]) =>
+    FAILING_SEVERITIES.includes(finding.severity),
+  );
   const failing = FAILING_SEVERITIES.reduce((n, s) => n + (counts[s] ?? 0), 0);
   if (failing > 0) {
     const names = flagged.map(([name, finding]) => `${name} (${finding.severity})`).join(', ');

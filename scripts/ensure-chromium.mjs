@@ -34,5 +34,7 @@ if (isRoot && hasApt) {
   process.exit(1);
 }
 
-console.error(`Chromium not found at ${path}. The browser tests need it; install it with:\n  sudo ${INSTALL.replace('&& apt-get', '&& sudo apt-get')}\nor set CHROMIUM_PATH to a Chromium with WebGPU.`);
+console.error(
+  `Chromium not found at ${path}. The browser tests need it; install it with:\n  sudo ${INSTALL.replace('&& apt-get', '&& sudo apt-get')}\nor set CHROMIUM_PATH to a Chromium with WebGPU.`,
+);
 process.exit(1);

@@ -54,6 +54,6 @@ writePattern('geometric', (x, y) => {
 const PALETTE = ['#0f3057', '#00587a', '#008891', '#e7e7de'].map(hex);
 writePattern('waves', (x, y) => {
   const phase = (4 * y) / SIZE + 0.18 * Math.sin((2 * Math.PI * 3 * x) / SIZE);
-  const band = Math.floor(((phase % 1) + 1) % 1 * PALETTE.length);
+  const band = Math.floor((((phase % 1) + 1) % 1) * PALETTE.length);
   return PALETTE[band];
 });

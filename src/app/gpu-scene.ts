@@ -60,7 +60,11 @@ export class GpuScene {
   ) {}
 
   /** `onLost` hears of every loss of the device except the one `close()` causes. */
-  static async create(canvas: HTMLCanvasElement, first: ShaderVariant, onLost: (info: GPUDeviceLostInfo) => void): Promise<GpuScene> {
+  static async create(
+    canvas: HTMLCanvasElement,
+    first: ShaderVariant,
+    onLost: (info: GPUDeviceLostInfo) => void,
+  ): Promise<GpuScene> {
     const context = await requestGpu();
     const { device } = context;
     device.addEventListener('uncapturederror', (event) => console.error(`WebGPU error: ${event.error.message}`));
@@ -79,7 +83,15 @@ export class GpuScene {
     });
     const timer = context.timestamps ? new FrameTimer(device) : null;
     const mipmaps = await MipmapGenerator.create(device, PATTERN_FORMAT);
-    scene = new GpuScene(context, renderer, canvasContext, timer, new CanvasReadback(device), fallbackTexture(device), mipmaps);
+    scene = new GpuScene(
+      context,
+      renderer,
+      canvasContext,
+      timer,
+      new CanvasReadback(device),
+      fallbackTexture(device),
+      mipmaps,
+    );
     return scene;
   }
 
@@ -148,7 +160,12 @@ export class GpuScene {
   async floorFrame(): Promise<number> {
     this.floor ??= FloorRenderer.create(this.device, this.context.canvasFormat);
     const floor = await this.floor;
-    return (await this.submit((encoder, target, timestamps) => floor.encode(encoder, target, timestamps), { readPixels: false, timed: true })).milliseconds;
+    return (
+      await this.submit((encoder, target, timestamps) => floor.encode(encoder, target, timestamps), {
+        readPixels: false,
+        timed: true,
+      })
+    ).milliseconds;
   }
 
   /** Intersections alone, in a compute pass, for every pixel ray of `values`. */
@@ -175,7 +192,13 @@ export class GpuScene {
   async renderOffscreen(
     width: number,
     height: number,
-    encodeTile: (encoder: GPUCommandEncoder, target: GPUTextureView, band: PixelRect, first: boolean, targets: AntialiasTargets) => void,
+    encodeTile: (
+      encoder: GPUCommandEncoder,
+      target: GPUTextureView,
+      band: PixelRect,
+      first: boolean,
+      targets: AntialiasTargets,
+    ) => void,
     onProgress: (fraction: number) => void,
   ): Promise<Pixels> {
     const texture = this.device.createTexture({

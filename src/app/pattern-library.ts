@@ -2,7 +2,13 @@
 // page, like any user image) and images the user adds. Textures are made on first use and kept.
 
 import { BUILT_IN_PATTERNS } from '../scene/state';
-import { TextureLoadError, loadTexture, textureFromBlob, type LoadedImage, type TextureUploader } from '../gpu/textures';
+import {
+  TextureLoadError,
+  loadTexture,
+  textureFromBlob,
+  type LoadedImage,
+  type TextureUploader,
+} from '../gpu/textures';
 
 export interface Pattern {
   readonly name: string;
@@ -53,7 +59,11 @@ export class PatternLibrary {
   }
 
   /** Decodes a user's image; only an image that can be used joins the menu. */
-  async addImage(uploader: TextureUploader, blob: Blob, fileName: string): Promise<{ pattern: Pattern; image: LoadedImage }> {
+  async addImage(
+    uploader: TextureUploader,
+    blob: Blob,
+    fileName: string,
+  ): Promise<{ pattern: Pattern; image: LoadedImage }> {
     const label = fileName.length > MAX_LABEL ? `${fileName.slice(0, MAX_LABEL - 1)}…` : fileName || 'pasted image';
     const image = await textureFromBlob(uploader, blob, label);
     this.userCount += 1;

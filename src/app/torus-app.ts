@@ -192,7 +192,11 @@ export class TorusApp {
   }
 
   /** This moment's picture at width×height (camera as on screen), rendered off screen. */
-  renderImage(width: number, height: number, onProgress: (fraction: number) => void = () => undefined): Promise<Pixels> {
+  renderImage(
+    width: number,
+    height: number,
+    onProgress: (fraction: number) => void = () => undefined,
+  ): Promise<Pixels> {
     return this.enqueue(async () => {
       const gpu = this.ready();
       const state = { ...this.state, eye: this.currentEye(), size: null };
@@ -202,7 +206,8 @@ export class TorusApp {
       return gpu.renderOffscreen(
         width,
         height,
-        (encoder, target, band, first, targets) => gpu.renderer.encode(encoder, target, plan, texture, { keep: !first, within: band, targets }),
+        (encoder, target, band, first, targets) =>
+          gpu.renderer.encode(encoder, target, plan, texture, { keep: !first, within: band, targets }),
         onProgress,
       );
     });
@@ -238,7 +243,8 @@ export class TorusApp {
         waits.push(this.gpu.renderer.preparePipeline(shaderVariant(next)));
       }
       if (next.pattern !== previous.pattern) waits.push(this.showPattern(next.pattern));
-      else if (next.filter !== previous.filter && this.texture) this.gpu.renderer.prepareTexture(this.texture, next.filter);
+      else if (next.filter !== previous.filter && this.texture)
+        this.gpu.renderer.prepareTexture(this.texture, next.filter);
       if (next.size?.width !== previous.size?.width || next.size?.height !== previous.size?.height) {
         this.sizer?.apply(next.size);
       }
@@ -281,7 +287,9 @@ export class TorusApp {
       const image = await this.patterns.texture(gpu.uploader, name);
       if (image.downscaledFrom) {
         const { width, height } = image.downscaledFrom;
-        this.notify(`The image was ${width}×${height}, larger than this GPU allows (${gpu.maxTextureSize}); it was scaled down to fit.`);
+        this.notify(
+          `The image was ${width}×${height}, larger than this GPU allows (${gpu.maxTextureSize}); it was scaled down to fit.`,
+        );
       }
       texture = image.texture;
     } catch (error) {
@@ -304,10 +312,14 @@ export class TorusApp {
     if (!texture) throw new Error('The renderer is not ready.');
     const plan = framePlan(this.state, this.clock.seconds(), this.canvas.width, this.canvas.height);
     this.submittedFrames += 1;
-    return gpu.submit((encoder, target, timestampWrites, targets) => gpu.renderer.encode(encoder, target, plan, texture, { timestampWrites, targets }), {
-      readPixels,
-      // Frames of the animation loop are timed only for the frame-time display.
-      timed: asked || this.state.stats,
-    });
+    return gpu.submit(
+      (encoder, target, timestampWrites, targets) =>
+        gpu.renderer.encode(encoder, target, plan, texture, { timestampWrites, targets }),
+      {
+        readPixels,
+        // Frames of the animation loop are timed only for the frame-time display.
+        timed: asked || this.state.stats,
+      },
+    );
   }
 }

@@ -50,7 +50,11 @@ export class AntialiasTargets {
       size: LIST_HEADER_BYTES + 4 * capacity,
       usage: GPUBufferUsage.STORAGE | GPUBufferUsage.INDIRECT | GPUBufferUsage.COPY_DST,
     });
-    this.box = device.createBuffer({ label: 'AntialiasTargets.box', size: 16, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.box = device.createBuffer({
+      label: 'AntialiasTargets.box',
+      size: 16,
+      usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST,
+    });
     this.edgeGroup = device.createBindGroup({
       label: 'AntialiasTargets.edgeGroup',
       layout: edgeLayout,
@@ -60,7 +64,11 @@ export class AntialiasTargets {
         { binding: 2, resource: { buffer: this.box } },
       ],
     });
-    this.quadGroup = device.createBindGroup({ label: 'AntialiasTargets.quadGroup', layout: quadLayout, entries: [{ binding: 0, resource: { buffer: this.list } }] });
+    this.quadGroup = device.createBindGroup({
+      label: 'AntialiasTargets.quadGroup',
+      layout: quadLayout,
+      entries: [{ binding: 0, resource: { buffer: this.list } }],
+    });
   }
 
   /** Empties the list and sets the box for the next edge pass (queued before the submit). */
@@ -86,7 +94,11 @@ export class EdgePass {
 
   static async create(device: GPUDevice, quadLayout: GPUBindGroupLayout): Promise<EdgePass> {
     const module = await compileShader(device, 'EdgePass.shader', assembleShader(EDGE_SHADER_PARTS));
-    const pipeline = await device.createComputePipelineAsync({ label: 'EdgePass.pipeline', layout: 'auto', compute: { module, entryPoint: 'edgeMain' } });
+    const pipeline = await device.createComputePipelineAsync({
+      label: 'EdgePass.pipeline',
+      layout: 'auto',
+      compute: { module, entryPoint: 'edgeMain' },
+    });
     return new EdgePass(device, pipeline, quadLayout);
   }
 
@@ -100,7 +112,10 @@ export class EdgePass {
     pass.setPipeline(this.pipeline);
     pass.setBindGroup(2, targets.edgeGroup);
     // One invocation per 2×2 block; blocks start on even pixels, so one more may be needed.
-    pass.dispatchWorkgroups(Math.ceil((box.width + 2) / (2 * WORKGROUP)), Math.ceil((box.height + 2) / (2 * WORKGROUP)));
+    pass.dispatchWorkgroups(
+      Math.ceil((box.width + 2) / (2 * WORKGROUP)),
+      Math.ceil((box.height + 2) / (2 * WORKGROUP)),
+    );
     pass.end();
   }
 }

@@ -9,7 +9,9 @@ export class FloorRenderer {
 
   static async create(device: GPUDevice, format: GPUTextureFormat): Promise<FloorRenderer> {
     const module = await compileShader(device, 'FloorRenderer.shader', assembleShader(FLOOR_SHADER_PARTS));
-    return new FloorRenderer(await createFullscreenPipeline(device, 'FloorRenderer.pipeline', module, 'constantColourMain', format));
+    return new FloorRenderer(
+      await createFullscreenPipeline(device, 'FloorRenderer.pipeline', module, 'constantColourMain', format),
+    );
   }
 
   encode(encoder: GPUCommandEncoder, target: GPUTextureView, timestampWrites?: GPURenderPassTimestampWrites): void {

@@ -52,7 +52,8 @@ export function imageSizeFromHeader(bytes: DataView): ImageSize | null {
   if (byte(0) === 0x42 && byte(1) === 0x4d && bytes.byteLength >= 26) {
     return { width: Math.abs(bytes.getInt32(18, true)), height: Math.abs(bytes.getInt32(22, true)) };
   }
-  if (byte(0) === 0x52 && byte(1) === 0x49 && byte(8) === 0x57 && byte(9) === 0x45 && bytes.byteLength >= 16) return webpSize(bytes);
+  if (byte(0) === 0x52 && byte(1) === 0x49 && byte(8) === 0x57 && byte(9) === 0x45 && bytes.byteLength >= 16)
+    return webpSize(bytes);
   if (byte(0) === 0xff && byte(1) === 0xd8) return jpegSize(bytes);
   return null;
 }

@@ -20,7 +20,11 @@ export class MipmapGenerator {
   static async create(device: GPUDevice, format: GPUTextureFormat): Promise<MipmapGenerator> {
     const module = await compileShader(device, 'MipmapGenerator.shader', assembleShader(MIPMAP_SHADER_PARTS));
     const pipeline = await createFullscreenPipeline(device, 'MipmapGenerator.pipeline', module, 'mipmapMain', format);
-    const sampler = device.createSampler({ label: 'MipmapGenerator.sampler', minFilter: 'linear', magFilter: 'linear' });
+    const sampler = device.createSampler({
+      label: 'MipmapGenerator.sampler',
+      minFilter: 'linear',
+      magFilter: 'linear',
+    });
     return new MipmapGenerator(device, pipeline, sampler);
   }
 
@@ -39,7 +43,9 @@ export class MipmapGenerator {
       });
       const pass = encoder.beginRenderPass({
         label: `MipmapGenerator.level${level}`,
-        colorAttachments: [{ view: texture.createView({ baseMipLevel: level, mipLevelCount: 1 }), loadOp: 'clear', storeOp: 'store' }],
+        colorAttachments: [
+          { view: texture.createView({ baseMipLevel: level, mipLevelCount: 1 }), loadOp: 'clear', storeOp: 'store' },
+        ],
       });
       pass.setPipeline(this.pipeline);
       pass.setBindGroup(0, group);

@@ -57,13 +57,23 @@ export const SOLVER_BENCH_SHADER_PARTS: readonly ShaderPart[] = [
 ];
 
 /** Anti-aliasing edge pass: lists the edge pixels for the supersampling pass. */
-export const EDGE_SHADER_PARTS: readonly ShaderPart[] = [part('bindings.wgsl', bindings), part('aa-edges.wgsl', aaEdges)];
+export const EDGE_SHADER_PARTS: readonly ShaderPart[] = [
+  part('bindings.wgsl', bindings),
+  part('aa-edges.wgsl', aaEdges),
+];
 
 /** Mip generation: a full-screen triangle averaging the level above. */
-export const MIPMAP_SHADER_PARTS: readonly ShaderPart[] = [part('bindings.wgsl', bindings), part('fullscreen.wgsl', fullscreen), part('mipmap.wgsl', mipmap)];
+export const MIPMAP_SHADER_PARTS: readonly ShaderPart[] = [
+  part('bindings.wgsl', bindings),
+  part('fullscreen.wgsl', fullscreen),
+  part('mipmap.wgsl', mipmap),
+];
 
 /** The benchmark floor: a full-screen triangle of one colour. */
-export const FLOOR_SHADER_PARTS: readonly ShaderPart[] = [part('fullscreen.wgsl', fullscreen), part('constant-colour.wgsl', constantColour)];
+export const FLOOR_SHADER_PARTS: readonly ShaderPart[] = [
+  part('fullscreen.wgsl', fullscreen),
+  part('constant-colour.wgsl', constantColour),
+];
 
 export function assembleShader(parts: readonly ShaderPart[]): AssembledShader {
   const starts: { file: string; first: number; count: number }[] = [];
@@ -101,7 +111,11 @@ export function describeCompilation(shader: AssembledShader, messages: readonly 
 }
 
 /** Compiles `shader`; throws ShaderCompileError naming file and line when it has errors. */
-export async function compileShader(device: GPUDevice, label: string, shader: AssembledShader): Promise<GPUShaderModule> {
+export async function compileShader(
+  device: GPUDevice,
+  label: string,
+  shader: AssembledShader,
+): Promise<GPUShaderModule> {
   device.pushErrorScope('validation');
   const module = device.createShaderModule({ label, code: shader.code });
   const info = await module.getCompilationInfo();

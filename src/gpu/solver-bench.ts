@@ -28,7 +28,11 @@ export class SolverBench {
     private readonly module: GPUShaderModule,
     timestamps: boolean,
   ) {
-    this.uniforms = device.createBuffer({ label: 'SolverBench.uniforms', size: FRAME_SIZE, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.uniforms = device.createBuffer({
+      label: 'SolverBench.uniforms',
+      size: FRAME_SIZE,
+      usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST,
+    });
     this.timer = timestamps ? new FrameTimer(device) : null;
   }
 
@@ -60,18 +64,31 @@ export class SolverBench {
     const rays = values.viewportSize[0] * values.viewportSize[1];
     if (!this.distances || this.distances.size < rays * 4) {
       this.distances?.destroy();
-      this.distances = this.device.createBuffer({ label: 'SolverBench.distances', size: rays * 4, usage: GPUBufferUsage.STORAGE });
+      this.distances = this.device.createBuffer({
+        label: 'SolverBench.distances',
+        size: rays * 4,
+        usage: GPUBufferUsage.STORAGE,
+      });
     }
     writeFrameUniforms(this.uniformData, values);
     this.device.queue.writeBuffer(this.uniforms, 0, this.uniformData);
     const pipeline = await this.pipeline(solver, factoredField);
     const groups = [
-      this.device.createBindGroup({ layout: pipeline.getBindGroupLayout(0), entries: [{ binding: 0, resource: { buffer: this.uniforms } }] }),
-      this.device.createBindGroup({ layout: pipeline.getBindGroupLayout(1), entries: [{ binding: 2, resource: { buffer: this.distances } }] }),
+      this.device.createBindGroup({
+        layout: pipeline.getBindGroupLayout(0),
+        entries: [{ binding: 0, resource: { buffer: this.uniforms } }],
+      }),
+      this.device.createBindGroup({
+        layout: pipeline.getBindGroupLayout(1),
+        entries: [{ binding: 2, resource: { buffer: this.distances } }],
+      }),
     ];
     const encoder = this.device.createCommandEncoder({ label: 'SolverBench.encoder' });
     const timestampWrites = this.timer?.passTimestamps() as GPUComputePassTimestampWrites | undefined;
-    const pass = encoder.beginComputePass({ label: 'SolverBench.pass', ...(timestampWrites ? { timestampWrites } : {}) });
+    const pass = encoder.beginComputePass({
+      label: 'SolverBench.pass',
+      ...(timestampWrites ? { timestampWrites } : {}),
+    });
     pass.setPipeline(pipeline);
     groups.forEach((group, index) => pass.setBindGroup(index, group));
     pass.dispatchWorkgroups(Math.ceil(rays / WORKGROUP));

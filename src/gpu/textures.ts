@@ -45,16 +45,22 @@ export const MAX_IMAGE_BYTES = 64 * 1024 * 1024;
 export async function textureFromBlob(uploader: TextureUploader, blob: Blob, label: string): Promise<LoadedImage> {
   const { device } = uploader;
   if (blob.size === 0) throw new TextureLoadError(`${label} is empty`);
-  if (blob.size > MAX_IMAGE_BYTES) throw new TextureLoadError(`${label} is larger than ${MAX_IMAGE_BYTES / 1024 / 1024} MB`);
+  if (blob.size > MAX_IMAGE_BYTES)
+    throw new TextureLoadError(`${label} is larger than ${MAX_IMAGE_BYTES / 1024 / 1024} MB`);
   const limit = device.limits.maxTextureDimension2D;
   const declared = await imageSize(blob);
   let downscaledFrom: LoadedImage['downscaledFrom'] = null;
   let bitmap: ImageBitmap;
   try {
     // An image known from its header to be too large is decoded straight to a size that fits.
-    bitmap = await createImageBitmap(blob, { premultiplyAlpha: 'none', ...(declared ? fitWithin(declared, limit) : {}) });
+    bitmap = await createImageBitmap(blob, {
+      premultiplyAlpha: 'none',
+      ...(declared ? fitWithin(declared, limit) : {}),
+    });
   } catch {
-    throw new TextureLoadError(`${label} could not be decoded: it is not an image this browser can read, or it is corrupt, truncated or too large to decode`);
+    throw new TextureLoadError(
+      `${label} could not be decoded: it is not an image this browser can read, or it is corrupt, truncated or too large to decode`,
+    );
   }
   if (declared && (declared.width > limit || declared.height > limit)) downscaledFrom = declared;
   if (bitmap.width > limit || bitmap.height > limit) {
@@ -81,7 +87,10 @@ export async function textureFromBlob(uploader: TextureUploader, blob: Blob, lab
 }
 
 /** Resize options for createImageBitmap that bring `size` within `limit` (none if it fits). */
-function fitWithin(size: ImageSize, limit: number): { resizeWidth?: number; resizeHeight?: number; resizeQuality?: ResizeQuality } {
+function fitWithin(
+  size: ImageSize,
+  limit: number,
+): { resizeWidth?: number; resizeHeight?: number; resizeQuality?: ResizeQuality } {
   if (size.width <= limit && size.height <= limit) return {};
   const factor = limit / Math.max(size.width, size.height);
   return {

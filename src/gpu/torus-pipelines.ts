@@ -44,7 +44,12 @@ export class TorusPipelines {
 
   private async build(variant: ShaderVariant, key: string): Promise<VariantPipelines> {
     const constants = overrideConstants(variant);
-    const stage = (entryPoint: string, targets: GPUColorTargetState[]): GPUFragmentState => ({ module: this.module, entryPoint, targets, constants });
+    const stage = (entryPoint: string, targets: GPUColorTargetState[]): GPUFragmentState => ({
+      module: this.module,
+      entryPoint,
+      targets,
+      constants,
+    });
     const base = {
       layout: this.layout,
       vertex: { module: this.module, entryPoint: 'fullscreenVertex' },

@@ -37,7 +37,11 @@ export class TorusRenderer {
     layout: GPUBindGroupLayout,
   ) {
     this.layout = layout;
-    this.uniformBuffer = device.createBuffer({ label: 'TorusRenderer.uniforms', size: FRAME_SIZE, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.uniformBuffer = device.createBuffer({
+      label: 'TorusRenderer.uniforms',
+      size: FRAME_SIZE,
+      usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST,
+    });
     this.samplers = createSamplers(device);
   }
 
@@ -56,8 +60,14 @@ export class TorusRenderer {
       label: 'TorusRenderer.edgeListLayout',
       entries: [{ binding: 0, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } }],
     });
-    const pipelineLayout = device.createPipelineLayout({ label: 'TorusRenderer.pipelineLayout', bindGroupLayouts: [layout] });
-    const supersampledLayout = device.createPipelineLayout({ label: 'TorusRenderer.supersampledLayout', bindGroupLayouts: [layout, quadLayout] });
+    const pipelineLayout = device.createPipelineLayout({
+      label: 'TorusRenderer.pipelineLayout',
+      bindGroupLayouts: [layout],
+    });
+    const supersampledLayout = device.createPipelineLayout({
+      label: 'TorusRenderer.supersampledLayout',
+      bindGroupLayouts: [layout, quadLayout],
+    });
     const pipelines = new TorusPipelines(device, format, module, pipelineLayout, supersampledLayout);
     const renderer = new TorusRenderer(device, pipelines, await EdgePass.create(device, quadLayout), layout);
     await renderer.preparePipeline(first);
@@ -87,28 +97,54 @@ export class TorusRenderer {
    * The passes of `plan`: the target cleared to the miss colour (unless `keep`), rays traced
    * inside `plan.rect` ∩ `within`; with anti-aliasing, edges marked and traced again.
    */
-  encode(encoder: GPUCommandEncoder, target: GPUTextureView, plan: FramePlan, texture: GPUTexture, options: EncodeOptions = {}): void {
+  encode(
+    encoder: GPUCommandEncoder,
+    target: GPUTextureView,
+    plan: FramePlan,
+    texture: GPUTexture,
+    options: EncodeOptions = {},
+  ): void {
     const pipelines = this.pipelines.get(plan.variant);
     if (!pipelines) throw new Error('TorusRenderer: the pipelines of this frame are not ready');
     const targets = plan.variant.aa ? options.targets : undefined;
-    if (plan.variant.aa && !targets) throw new Error('TorusRenderer: anti-aliasing needs its distance target and edge list');
+    if (plan.variant.aa && !targets)
+      throw new Error('TorusRenderer: anti-aliasing needs its distance target and edge list');
     writeFrameUniforms(this.uniformData, plan.values);
     this.device.queue.writeBuffer(this.uniformBuffer, 0, this.uniformData);
     const box = options.within ? intersect(plan.rect, options.within) : plan.rect;
     const traced = box.width > 0 && box.height > 0;
     const timestamps = options.timestampWrites;
     const [r, g, b, a] = plan.clear;
-    const colour: GPURenderPassColorAttachment = { view: target, loadOp: options.keep ? 'load' : 'clear', storeOp: 'store', clearValue: { r, g, b, a } };
+    const colour: GPURenderPassColorAttachment = {
+      view: target,
+      loadOp: options.keep ? 'load' : 'clear',
+      storeOp: 'store',
+      clearValue: { r, g, b, a },
+    };
     const distance: GPURenderPassColorAttachment[] = targets
-      ? [{ view: targets.distanceView, loadOp: options.keep ? 'load' : 'clear', storeOp: 'store', clearValue: { r: -1, g: 0, b: 0, a: 0 } }]
+      ? [
+          {
+            view: targets.distanceView,
+            loadOp: options.keep ? 'load' : 'clear',
+            storeOp: 'store',
+            clearValue: { r: -1, g: 0, b: 0, a: 0 },
+          },
+        ]
       : [];
     const group = this.bindGroup(texture, plan.filter);
-    const supersampling = traced && targets && pipelines.supersampled ? { targets, pipeline: pipelines.supersampled } : null;
+    const supersampling =
+      traced && targets && pipelines.supersampled ? { targets, pipeline: pipelines.supersampled } : null;
     const primary = encoder.beginRenderPass({
       label: 'TorusRenderer.primary',
       colorAttachments: [colour, ...distance],
       ...(timestamps
-        ? { timestampWrites: { querySet: timestamps.querySet, beginningOfPassWriteIndex: timestamps.beginningOfPassWriteIndex, ...(supersampling ? {} : { endOfPassWriteIndex: timestamps.endOfPassWriteIndex }) } }
+        ? {
+            timestampWrites: {
+              querySet: timestamps.querySet,
+              beginningOfPassWriteIndex: timestamps.beginningOfPassWriteIndex,
+              ...(supersampling ? {} : { endOfPassWriteIndex: timestamps.endOfPassWriteIndex }),
+            },
+          }
         : {}),
     });
     if (traced) {
@@ -125,7 +161,9 @@ export class TorusRenderer {
     const supersampled = encoder.beginRenderPass({
       label: 'TorusRenderer.supersampled',
       colorAttachments: [{ view: target, loadOp: 'load', storeOp: 'store' }],
-      ...(timestamps ? { timestampWrites: { querySet: timestamps.querySet, endOfPassWriteIndex: timestamps.endOfPassWriteIndex } } : {}),
+      ...(timestamps
+        ? { timestampWrites: { querySet: timestamps.querySet, endOfPassWriteIndex: timestamps.endOfPassWriteIndex } }
+        : {}),
     });
     supersampled.setPipeline(pipeline);
     supersampled.setBindGroup(0, group);
@@ -166,9 +204,27 @@ export class TorusRenderer {
 function createSamplers(device: GPUDevice): Record<Filter, GPUSampler> {
   const base: GPUSamplerDescriptor = { addressModeU: 'repeat', addressModeV: 'repeat' };
   return {
-    nearest: device.createSampler({ ...base, label: 'TorusRenderer.sampler(nearest)', magFilter: 'nearest', minFilter: 'nearest', lodMaxClamp: 0 }),
-    linear: device.createSampler({ ...base, label: 'TorusRenderer.sampler(linear)', magFilter: 'linear', minFilter: 'linear', lodMaxClamp: 0 }),
-    trilinear: device.createSampler({ ...base, label: 'TorusRenderer.sampler(trilinear)', magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear' }),
+    nearest: device.createSampler({
+      ...base,
+      label: 'TorusRenderer.sampler(nearest)',
+      magFilter: 'nearest',
+      minFilter: 'nearest',
+      lodMaxClamp: 0,
+    }),
+    linear: device.createSampler({
+      ...base,
+      label: 'TorusRenderer.sampler(linear)',
+      magFilter: 'linear',
+      minFilter: 'linear',
+      lodMaxClamp: 0,
+    }),
+    trilinear: device.createSampler({
+      ...base,
+      label: 'TorusRenderer.sampler(trilinear)',
+      magFilter: 'linear',
+      minFilter: 'linear',
+      mipmapFilter: 'linear',
+    }),
     anisotropic: device.createSampler({
       ...base,
       label: 'TorusRenderer.sampler(anisotropic)',
@@ -183,5 +239,10 @@ function createSamplers(device: GPUDevice): Record<Filter, GPUSampler> {
 function intersect(a: PixelRect, b: PixelRect): PixelRect {
   const x = Math.max(a.x, b.x);
   const y = Math.max(a.y, b.y);
-  return { x, y, width: Math.max(0, Math.min(a.x + a.width, b.x + b.width) - x), height: Math.max(0, Math.min(a.y + a.height, b.y + b.height) - y) };
+  return {
+    x,
+    y,
+    width: Math.max(0, Math.min(a.x + a.width, b.x + b.width) - x),
+    height: Math.max(0, Math.min(a.y + a.height, b.y + b.height) - y),
+  };
 }

@@ -45,7 +45,14 @@ export interface PieceRun {
 }
 
 /** Searches from `a` (where F = fa) through the pieces of `run`. */
-export function firstRoot(fn: PieceFunction, A: Arithmetic, a0: number, fa0: Sample, run: PieceRun, limits: SearchLimits): RootSearch {
+export function firstRoot(
+  fn: PieceFunction,
+  A: Arithmetic,
+  a0: number,
+  fa0: Sample,
+  run: PieceRun,
+  limits: SearchLimits,
+): RootSearch {
   const hi = run.ends[run.ends.length - 1] ?? a0;
   let a = a0;
   let fa = fa0;
@@ -74,7 +81,8 @@ export function firstRoot(fn: PieceFunction, A: Arithmetic, a0: number, fa0: Sam
       }
       if (dir < 0) x = Math.max(x, a);
       f = fn.sample(x);
-      if (step <= limits.tolerance(x) || f.value * sigma <= 0 || (dir < 0 && x <= a)) return { found: true, t: x, steps };
+      if (step <= limits.tolerance(x) || f.value * sigma <= 0 || (dir < 0 && x <= a))
+        return { found: true, t: x, steps };
       if (i === limits.maxSteps - 1) return { found: dir < 0 || limits.acceptUnconverged(f), t: x, steps };
     }
     a = b;

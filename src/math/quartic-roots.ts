@@ -11,7 +11,9 @@ export type MonicQuartic = readonly [number, number, number, number];
 /** Fujiwara's bound: every root satisfies |x| ≤ 2·max(|a3|, |a2|^½, |a1|^⅓, |a0/2|^¼). */
 export function rootBound(q: MonicQuartic): number {
   const [a3, a2, a1, a0] = q;
-  return 2 * Math.max(Math.abs(a3), Math.sqrt(Math.abs(a2)), Math.cbrt(Math.abs(a1)), Math.sqrt(Math.sqrt(Math.abs(a0 / 2))));
+  return (
+    2 * Math.max(Math.abs(a3), Math.sqrt(Math.abs(a2)), Math.cbrt(Math.abs(a1)), Math.sqrt(Math.sqrt(Math.abs(a0 / 2))))
+  );
 }
 
 /** Real roots of x² + bx + c, smaller first, in the cancellation-free form. */
@@ -37,7 +39,10 @@ export function quarticRoots(q: MonicQuartic, A: Arithmetic, maxIterations = 500
         return { value: A.add(A.mul(A.add(A.mul(A.add(A.mul(A.add(x, a3), x), a2), x), a1), x), a0), safeStep: 0 };
       }
       const w = A.div(1, x);
-      return { value: A.add(A.mul(A.add(A.mul(A.add(A.mul(A.add(A.mul(a0, w), a1), w), a2), w), a3), w), 1), safeStep: 0 };
+      return {
+        value: A.add(A.mul(A.add(A.mul(A.add(A.mul(A.add(A.mul(a0, w), a1), w), a2), w), a3), w), 1),
+        safeStep: 0,
+      };
     },
     slope(x) {
       if (Math.abs(x) <= 1) return A.add(A.mul(A.add(A.mul(A.add(A.mul(4, x), A.mul(3, a3)), x), A.mul(2, a2)), x), a1);

@@ -78,13 +78,19 @@ export interface ReferenceImage {
 }
 
 /** Rays of the scene's pixels in the torus's R = 1 frame, and the map of normals back to world. */
-export function referenceCamera(scene: ReferenceScene): { ray(i: number, j: number): { origin: Vec3; dir: Vec3 }; toWorld(n: Vec3): Vec3 } {
+export function referenceCamera(scene: ReferenceScene): {
+  ray(i: number, j: number): { origin: Vec3; dir: Vec3 };
+  toWorld(n: Vec3): Vec3;
+} {
   const pose = worldFromObject(scene.tilt, scene.spin);
   const objectFromWorld = transpose(pose);
   const basis = cameraBasis(scene.eye, scene.target);
   const origin = scale(apply(objectFromWorld, scene.eye), 1 / scene.majorRadius);
   return {
-    ray: (i, j) => ({ origin, dir: apply(objectFromWorld, primaryRayDir(basis, i, j, scene.width, scene.height, scene.fov)) }),
+    ray: (i, j) => ({
+      origin,
+      dir: apply(objectFromWorld, primaryRayDir(basis, i, j, scene.width, scene.height, scene.fov)),
+    }),
     toWorld: (n) => apply(pose, n),
   };
 }
@@ -105,8 +111,13 @@ export function renderReference(scene: ReferenceScene): ReferenceImage {
       const thinner = sphereTrace(ray.origin, ray.dir, rho * (1 - AMBIGUITY_RADIUS_CHANGE));
       const thicker = sphereTrace(ray.origin, ray.dir, rho * (1 + AMBIGUITY_RADIUS_CHANGE));
       const hits = [main.t, thinner.t, thicker.t].map((t) => t !== null);
-      const jumps = main.t !== null && [thinner.t, thicker.t].some((t) => t !== null && Math.abs(t - (main.t ?? 0)) > AMBIGUITY_DISTANCE_JUMP * (main.t ?? 0));
-      ambiguous[at] = main.unresolved || thinner.unresolved || thicker.unresolved || hits.some((h) => h !== hits[0]) || jumps ? 1 : 0;
+      const jumps =
+        main.t !== null &&
+        [thinner.t, thicker.t].some(
+          (t) => t !== null && Math.abs(t - (main.t ?? 0)) > AMBIGUITY_DISTANCE_JUMP * (main.t ?? 0),
+        );
+      ambiguous[at] =
+        main.unresolved || thinner.unresolved || thicker.unresolved || hits.some((h) => h !== hits[0]) || jumps ? 1 : 0;
       if (main.t !== null) {
         hit[at] = 1;
         distance[at] = main.t * scene.majorRadius;

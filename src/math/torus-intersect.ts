@@ -81,7 +81,13 @@ export function torusField(p: Vec3, rho: number, A: Arithmetic = FLOAT32): [numb
 }
 
 /** Twin of slabInterval: where |y0 + t·dy| ≤ rho within the chord [-w, w]. */
-export function slabInterval(y0: number, dy: number, rho: number, w: number, A: Arithmetic = FLOAT32): [number, number] {
+export function slabInterval(
+  y0: number,
+  dy: number,
+  rho: number,
+  w: number,
+  A: Arithmetic = FLOAT32,
+): [number, number] {
   const levelTolerance = A.mul(1e-4, rho);
   if (A.mul(Math.abs(dy), w) <= levelTolerance) {
     return A.sub(Math.abs(y0), levelTolerance) <= rho ? [-w, w] : [w, -w];
@@ -130,7 +136,10 @@ export function intersectTorus(
     sample(t) {
       if (!factored) {
         const t2 = A.mul(t, t);
-        return { value: A.add(A.add(A.mul(A.add(t2, coefficientA), t2), A.mul(coefficientB, t)), coefficientC), safeStep: 0 };
+        return {
+          value: A.add(A.add(A.mul(A.add(t2, coefficientA), t2), A.mul(coefficientB, t)), coefficientC),
+          safeStep: 0,
+        };
       }
       const [value, safeStep] = torusField(axpy(A, t, dir, origin), rho, A);
       return { value, safeStep };

@@ -21,13 +21,26 @@ export function cameraBasis(eye: Vec3, target: Vec3): CameraBasis {
 }
 
 /** Screen offsets `(sx, sy)` of pixel `(i, j)`'s centre, `i` from the left, `j` from the top. */
-export function screenOffset(i: number, j: number, width: number, height: number, fovDegrees: number): [number, number] {
+export function screenOffset(
+  i: number,
+  j: number,
+  width: number,
+  height: number,
+  fovDegrees: number,
+): [number, number] {
   const tanHalf = Math.tan((fovDegrees * Math.PI) / 360);
   return [((2 * (i + 0.5)) / width - 1) * tanHalf * (width / height), (1 - (2 * (j + 0.5)) / height) * tanHalf];
 }
 
 /** Unit world direction of the primary ray through pixel `(i, j)`'s centre. */
-export function primaryRayDir(basis: CameraBasis, i: number, j: number, width: number, height: number, fovDegrees: number): Vec3 {
+export function primaryRayDir(
+  basis: CameraBasis,
+  i: number,
+  j: number,
+  width: number,
+  height: number,
+  fovDegrees: number,
+): Vec3 {
   const [sx, sy] = screenOffset(i, j, width, height, fovDegrees);
   return normalize(add(basis.forward, add(scale(basis.right, sx), scale(basis.up, sy))));
 }
@@ -50,7 +63,13 @@ function reachInBox(from: Vec3, dir: Vec3, limit: number): number {
  * the contract's coordinate range (|·| ≤ 1e6): where the fit would go beyond it, the eye stops
  * at the edge (from the opposite side if the target sits on that edge).
  */
-export function fittedEye(target: Vec3, direction: Vec3, outerRadius: number, fovDegrees: number, aspect: number): Vec3 {
+export function fittedEye(
+  target: Vec3,
+  direction: Vec3,
+  outerRadius: number,
+  fovDegrees: number,
+  aspect: number,
+): Vec3 {
   const halfY = (fovDegrees * Math.PI) / 360;
   const halfX = Math.atan(Math.tan(halfY) * aspect);
   const distance = (outerRadius * FIT_MARGIN) / Math.sin(Math.min(halfX, halfY));

@@ -37,7 +37,16 @@ export function framePlan(state: SceneState, seconds: number, width: number, hei
   const rect =
     state.solver === 'classic'
       ? { x: 0, y: 0, width, height }
-      : torusScreenRect(view.basis, view.eye, view.worldFromObject, state.majorRadius, state.minorRadius, state.fov, width, height);
+      : torusScreenRect(
+          view.basis,
+          view.eye,
+          view.worldFromObject,
+          state.majorRadius,
+          state.minorRadius,
+          state.fov,
+          width,
+          height,
+        );
   return { values, variant: shaderVariant(state), rect, clear: missColour(state), filter: state.filter };
 }
 
@@ -68,7 +77,12 @@ interface FrameView {
 function frameView(state: SceneState, seconds: number, aspect: number): FrameView {
   const pose = poseAt(state, seconds);
   const eye = resolveEye(state, aspect);
-  return { eye, basis: cameraBasis(eye, state.target), worldFromObject: worldFromObject(pose.tilt, pose.spin), light: pose.light };
+  return {
+    eye,
+    basis: cameraBasis(eye, state.target),
+    worldFromObject: worldFromObject(pose.tilt, pose.spin),
+    light: pose.light,
+  };
 }
 
 function valuesOf(state: SceneState, view: FrameView, width: number, height: number): FrameValues {

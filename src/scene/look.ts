@@ -4,7 +4,7 @@
 import type { Vec3 } from '../math/vec3';
 
 export const ALBEDO: Vec3 = [0.58, 0.34, 0.16];
-export const BACKGROUND: Vec3 = [0.010, 0.012, 0.018];
+export const BACKGROUND: Vec3 = [0.01, 0.012, 0.018];
 export const AMBIENT = 0.16;
 
 /** Repeats around the tube; around the axis they follow R/r so that squares stay square. */

@@ -39,7 +39,10 @@ export function orbitEye(eye: Vec3, target: Vec3, deltaAzimuth: number, deltaEle
 export function zoomEye(eye: Vec3, target: Vec3, factor: number, majorRadius: number): Vec3 {
   const offset = sub(eye, target);
   const distance = length(offset);
-  const next = Math.max(MIN_DISTANCE_RATIO * majorRadius, Math.min(MAX_DISTANCE_RATIO * majorRadius, distance * factor));
+  const next = Math.max(
+    MIN_DISTANCE_RATIO * majorRadius,
+    Math.min(MAX_DISTANCE_RATIO * majorRadius, distance * factor),
+  );
   return add(target, scale(offset, next / distance));
 }
 

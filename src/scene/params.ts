@@ -164,7 +164,8 @@ function isParamName(name: string): name is ParamName {
 /** Text of a value handed to `set()`: strings as they are, finite numbers through String(). */
 function inputText(value: unknown): string | null {
   if (typeof value === 'string') return value;
-  if (typeof value === 'number' || typeof value === 'boolean') return String(value === true ? 1 : value === false ? 0 : value);
+  if (typeof value === 'number' || typeof value === 'boolean')
+    return String(value === true ? 1 : value === false ? 0 : value);
   if (Array.isArray(value) && value.every((v) => typeof v === 'number')) return value.join(',');
   return null;
 }
@@ -192,9 +193,12 @@ export function applyParams(base: SceneState, input: Iterable<readonly [string, 
       continue;
     }
     const text = inputText(raw);
-    const parsed = text === null ? fail<never>('has an unsupported type') : (PARAMS[name].parse(text) as Parsed<unknown>);
+    const parsed =
+      text === null ? fail<never>('has an unsupported type') : (PARAMS[name].parse(text) as Parsed<unknown>);
     if (!parsed.ok) {
-      warnings.push(`Parameter ${name}=${describe(text ?? typeof raw)} ${parsed.reason}; keeping ${formatParam(name, base) ?? 'the default'}.`);
+      warnings.push(
+        `Parameter ${name}=${describe(text ?? typeof raw)} ${parsed.reason}; keeping ${formatParam(name, base) ?? 'the default'}.`,
+      );
       continue;
     }
     next[PARAMS[name].key] = parsed.value;

@@ -95,7 +95,10 @@ export const DEFAULT_STATE: SceneState = {
 export const DEFAULT_VIEW_DIRECTION: Vec3 = [0, 0.55, 1];
 
 /** The angles of the pose after `seconds` of animated time. */
-export function poseAt(state: SceneState, seconds: number): { tilt: number; spin: number; light: readonly [number, number] } {
+export function poseAt(
+  state: SceneState,
+  seconds: number,
+): { tilt: number; spin: number; light: readonly [number, number] } {
   return {
     tilt: state.tilt + state.tiltSpeed * seconds,
     spin: state.spin + state.spinSpeed * seconds,
@@ -112,5 +115,10 @@ export function wrapDegrees(a: number): number {
 export function foldPose(state: SceneState, seconds: number): SceneState {
   if (seconds === 0) return state;
   const pose = poseAt(state, seconds);
-  return { ...state, tilt: wrapDegrees(pose.tilt), spin: wrapDegrees(pose.spin), light: [wrapDegrees(pose.light[0]), pose.light[1]] };
+  return {
+    ...state,
+    tilt: wrapDegrees(pose.tilt),
+    spin: wrapDegrees(pose.spin),
+    light: [wrapDegrees(pose.light[0]), pose.light[1]],
+  };
 }

@@ -41,7 +41,10 @@ export function bindControls(app: ControlledApp, elements: ControlElements, repo
   const reflect = (state: SceneState): void => {
     const patterns = app.patterns.list();
     if (patterns.length !== listed) {
-      fillOptions(pattern, patterns.map(({ name, label }) => ({ value: name, label })));
+      fillOptions(
+        pattern,
+        patterns.map(({ name, label }) => ({ value: name, label })),
+      );
       listed = patterns.length;
     }
     if (pattern.value !== state.pattern) pattern.value = state.pattern;

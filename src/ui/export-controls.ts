@@ -35,11 +35,19 @@ export async function encodePng(pixels: Pixels): Promise<Blob> {
 }
 
 export function fillExportSizes(select: HTMLSelectElement, maxSize: number): void {
-  const fitting = SIZES.filter(([, w, h]) => Math.max(w, h) <= maxSize).map(([label, w, h]) => ({ value: `${w}x${h}`, label }));
+  const fitting = SIZES.filter(([, w, h]) => Math.max(w, h) <= maxSize).map(([label, w, h]) => ({
+    value: `${w}x${h}`,
+    label,
+  }));
   fillOptions(select, [{ value: 'canvas', label: 'Canvas size' }, ...fitting]);
 }
 
-export function bindExport(canvas: HTMLCanvasElement, elements: ExportElements, app: ExportApp, report: (error: unknown) => void): void {
+export function bindExport(
+  canvas: HTMLCanvasElement,
+  elements: ExportElements,
+  app: ExportApp,
+  report: (error: unknown) => void,
+): void {
   const { size, save, progress, status } = elements;
   save.addEventListener('click', async () => {
     const [width, height] = size.value === 'canvas' ? [canvas.width, canvas.height] : size.value.split('x').map(Number);

@@ -6,7 +6,12 @@ export interface ImageApp {
   addImage(image: Blob, fileName: string): Promise<string>;
 }
 
-export function bindImageInput(input: HTMLInputElement, dropZone: HTMLElement, app: ImageApp, report: (error: unknown) => void): void {
+export function bindImageInput(
+  input: HTMLInputElement,
+  dropZone: HTMLElement,
+  app: ImageApp,
+  report: (error: unknown) => void,
+): void {
   const take = (files: Iterable<File>) => {
     for (const file of files) app.addImage(file, file.name).catch(report);
   };

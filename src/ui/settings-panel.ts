@@ -4,7 +4,14 @@
 
 import type { SceneState } from '../scene/state';
 import { fillOptions } from './select-options';
-import { SETTING_GROUPS, type ChoiceSetting, type ParamValues, type RangeSetting, type Setting, type SwitchSetting } from './settings-spec';
+import {
+  SETTING_GROUPS,
+  type ChoiceSetting,
+  type ParamValues,
+  type RangeSetting,
+  type Setting,
+  type SwitchSetting,
+} from './settings-spec';
 
 export interface SettingsApp {
   getState(): SceneState;

@@ -82,7 +82,8 @@ const toggle = (id: string, label: string, key: Flag): SwitchSetting => ({
   write: (on) => ({ [key]: on ? '1' : '0' }),
 });
 
-const choices = (list: readonly string[], labels: Record<string, string> = {}) => list.map((value) => ({ value, label: labels[value] ?? value }));
+const choices = (list: readonly string[], labels: Record<string, string> = {}) =>
+  list.map((value) => ({ value, label: labels[value] ?? value }));
 
 export const SETTING_GROUPS: readonly SettingGroup[] = [
   {
@@ -114,7 +115,11 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
   },
   {
     legend: 'Motion',
-    settings: [speed('spin-speed', 'Spin', 'spinSpeed'), speed('tilt-speed', 'Tilt', 'tiltSpeed'), speed('light-speed', 'Light turn', 'lightSpeed')],
+    settings: [
+      speed('spin-speed', 'Spin', 'spinSpeed'),
+      speed('tilt-speed', 'Tilt', 'tiltSpeed'),
+      speed('light-speed', 'Light turn', 'lightSpeed'),
+    ],
   },
   {
     legend: 'Light',
@@ -169,8 +174,22 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
   {
     legend: 'Picture',
     settings: [
-      { kind: 'choice', id: 'view', label: 'View', options: choices(VIEWS), read: (s) => s.view, write: (v) => ({ view: v }) },
-      { kind: 'choice', id: 'filter', label: 'Filtering', options: choices(FILTERS), read: (s) => s.filter, write: (v) => ({ filter: v }) },
+      {
+        kind: 'choice',
+        id: 'view',
+        label: 'View',
+        options: choices(VIEWS),
+        read: (s) => s.view,
+        write: (v) => ({ view: v }),
+      },
+      {
+        kind: 'choice',
+        id: 'filter',
+        label: 'Filtering',
+        options: choices(FILTERS),
+        read: (s) => s.filter,
+        write: (v) => ({ filter: v }),
+      },
       toggle('aa', 'Anti-aliasing', 'aa'),
       toggle('stats', 'Frame time', 'stats'),
     ],

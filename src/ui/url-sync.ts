@@ -26,7 +26,12 @@ export function bindUrlSync(app: LinkedApp): void {
 }
 
 /** Copies the link; where the clipboard is refused, shows it selected for copying by hand. */
-export function bindCopyLink(button: HTMLButtonElement, field: HTMLInputElement, status: HTMLElement, app: LinkedApp): void {
+export function bindCopyLink(
+  button: HTMLButtonElement,
+  field: HTMLInputElement,
+  status: HTMLElement,
+  app: LinkedApp,
+): void {
   button.addEventListener('click', async () => {
     const link = currentLink(app);
     history.replaceState(history.state, '', link);

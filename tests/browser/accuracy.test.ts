@@ -27,7 +27,9 @@ afterAll(async () => {
   await session?.close();
   if (rows.length === 0) return;
   const table = accuracyTable(rows);
-  console.log(`\nAccuracy against the float64 reference (wrong = false hits + false misses + normals > 2° off):\n${table}`);
+  console.log(
+    `\nAccuracy against the float64 reference (wrong = false hits + false misses + normals > 2° off):\n${table}`,
+  );
   mkdirSync(OUTPUT_DIR, { recursive: true });
   writeFileSync(resolve(OUTPUT_DIR, 'accuracy.md'), `${table}\n`);
   if (UPDATING && rows.length === STRESS_SCENES.length) updateDocsTable(table);
@@ -38,19 +40,21 @@ function accuracyTable(list: typeof rows): string {
   const lines = [
     '| scene | what | pixels | hits | ambiguous | ours: wrong (FH / FM / N) | ours: max normal error | classic: wrong (FH / FM / N) | classic: wrong ÷ reference hits |',
     '|---|---|---:|---:|---:|---:|---:|---:|---:|',
-    ...list.map(({ name, what, ours, classic }) =>
-      [
-        name,
-        what,
-        ours.pixels,
-        ours.hits + ours.normalsOff + ours.falseMisses,
-        ours.ambiguous,
-        cell(ours),
-        `${ours.maxNormalError.toFixed(2)}°`,
-        cell(classic),
-        `${((100 * wrong(classic)) / Math.max(1, classic.hits + classic.normalsOff + classic.falseMisses)).toFixed(1)} %`,
-      ].join(' | '),
-    ).map((line) => `| ${line} |`),
+    ...list
+      .map(({ name, what, ours, classic }) =>
+        [
+          name,
+          what,
+          ours.pixels,
+          ours.hits + ours.normalsOff + ours.falseMisses,
+          ours.ambiguous,
+          cell(ours),
+          `${ours.maxNormalError.toFixed(2)}°`,
+          cell(classic),
+          `${((100 * wrong(classic)) / Math.max(1, classic.hits + classic.normalsOff + classic.falseMisses)).toFixed(1)} %`,
+        ].join(' | '),
+      )
+      .map((line) => `| ${line} |`),
   ];
   const totalOurs = list.reduce((n, r) => n + wrong(r.ours), 0);
   const totalClassic = list.reduce((n, r) => n + wrong(r.classic), 0);

@@ -44,7 +44,8 @@ beforeAll(async () => {
 });
 afterAll(async () => {
   await session?.close();
-  if (rows.length) console.log(`\nAnti-aliasing: coverage error against the 16×16 float64 reference (mask view)\n${rows.join('\n')}`);
+  if (rows.length)
+    console.log(`\nAnti-aliasing: coverage error against the 16×16 float64 reference (mask view)\n${rows.join('\n')}`);
 });
 
 async function coverage(aa: boolean, s: (typeof SCENES)[number]): Promise<Float64Array> {

@@ -17,7 +17,8 @@ beforeAll(async () => {
 });
 afterAll(async () => session?.close());
 
-const eyeOf = async (page: Page): Promise<Vec3> => (await appState(page)).eye!.split(',').map(Number) as unknown as Vec3;
+const eyeOf = async (page: Page): Promise<Vec3> =>
+  (await appState(page)).eye!.split(',').map(Number) as unknown as Vec3;
 
 async function canvasCentre(page: Page): Promise<{ x: number; y: number }> {
   const box = await (await page.$('#view'))!.boundingBox();
@@ -62,10 +63,13 @@ describe('camera', () => {
     const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', spread: number) =>
       client.send('Input.dispatchTouchEvent', {
         type,
-        touchPoints: type === 'touchEnd' ? [] : [
-          { x: x - spread, y, id: 1 },
-          { x: x + spread, y, id: 2 },
-        ],
+        touchPoints:
+          type === 'touchEnd'
+            ? []
+            : [
+                { x: x - spread, y, id: 1 },
+                { x: x + spread, y, id: 2 },
+              ],
       });
     await touch('touchStart', 40);
     for (let spread = 50; spread <= 120; spread += 10) await touch('touchMove', spread);
@@ -126,7 +130,9 @@ describe('keyboard shortcuts', () => {
     expect([after.texture, after.pattern]).toEqual([before.texture, before.pattern]);
     await app.page.focus('#texture');
     await app.page.keyboard.press('Space');
-    expect((await appState(app.page)).animate, 'Space presses the focused button, it does not pause').toBe(before.animate);
+    expect((await appState(app.page)).animate, 'Space presses the focused button, it does not pause').toBe(
+      before.animate,
+    );
     expect((await appState(app.page)).texture).not.toBe(before.texture);
   });
 

@@ -49,7 +49,8 @@ describe('device loss', () => {
     await app.page.evaluate(() => window.torusApp.set({ animate: '0' }));
     const image = await readCanvas(app.page);
     let green = 0;
-    for (let k = 0; k < image.data.length; k += 4) if ((image.data[k + 1] ?? 0) > 150 && (image.data[k] ?? 0) < 80) green++;
+    for (let k = 0; k < image.data.length; k += 4)
+      if ((image.data[k + 1] ?? 0) > 150 && (image.data[k] ?? 0) < 80) green++;
     expect(green, 'the user image is still on the torus').toBeGreaterThan(100);
     expect(app.problems).toEqual([]);
     await app.page.close();

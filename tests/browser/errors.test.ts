@@ -24,7 +24,10 @@ describe('without WebGPU', () => {
       ),
     );
     expect(outcome).toMatch(/^rejected: .*WebGPU/);
-    const panel = await app.page.$eval('#fatal', (el) => ({ hidden: (el as HTMLElement).hidden, text: el.textContent ?? '' }));
+    const panel = await app.page.$eval('#fatal', (el) => ({
+      hidden: (el as HTMLElement).hidden,
+      text: el.textContent ?? '',
+    }));
     expect(panel.hidden).toBe(false);
     expect(panel.text).toMatch(/WebGPU/);
     expect(panel.text).toMatch(/Chrome|Edge|Safari|Firefox/);
@@ -46,7 +49,9 @@ describe('with WebGPU', () => {
       expectedConsole: [/Failed to load resource: net::ERR_FAILED .*checkered/],
       beforeNavigation: async (page) => {
         await page.setRequestInterception(true);
-        page.on('request', (request) => (/checkered[^/]*\.png/.test(request.url()) ? request.abort() : request.continue()));
+        page.on('request', (request) =>
+          /checkered[^/]*\.png/.test(request.url()) ? request.abort() : request.continue(),
+        );
       },
     });
     const notice = await app.page.$eval('#notices', (el) => el.textContent ?? '');
@@ -86,7 +91,10 @@ describe('with WebGPU', () => {
 
   it('reports WGSL errors with the shader file and line', async () => {
     const app = await session.open('size=64x64&animate=0');
-    const read = (name: string) => ({ file: `shaders/${name}`, code: readFileSync(resolve(import.meta.dirname, '../../shaders', name), 'utf8') });
+    const read = (name: string) => ({
+      file: `shaders/${name}`,
+      code: readFileSync(resolve(import.meta.dirname, '../../shaders', name), 'utf8'),
+    });
     const broken = read('shading.wgsl');
     const lines = broken.code.split('\n');
     const line = lines.findIndex((l) => l.includes('fn encodeSrgb'));

@@ -45,8 +45,13 @@ async function instrument(page: Page): Promise<void> {
 
 type Counts = Record<string, number> & { submit: number };
 const counts = (page: Page): Promise<Counts> =>
-  page.evaluate(() => ({ ...(window as unknown as { gpuCounts: Record<string, number> & { submit: number } }).gpuCounts }));
-const creations = (c: Record<string, number>) => Object.entries(c).filter(([name]) => name !== 'submit').reduce((n, [, v]) => n + v, 0);
+  page.evaluate(() => ({
+    ...(window as unknown as { gpuCounts: Record<string, number> & { submit: number } }).gpuCounts,
+  }));
+const creations = (c: Record<string, number>) =>
+  Object.entries(c)
+    .filter(([name]) => name !== 'submit')
+    .reduce((n, [, v]) => n + v, 0);
 const sleep = (ms: number) => new Promise((done) => setTimeout(done, ms));
 
 let session: BrowserSession;
@@ -118,7 +123,9 @@ describe('no per-frame allocation', () => {
 describe('frame-time display', () => {
   it('shows GPU milliseconds and frames per second while animating, beside the canvas', async () => {
     const app = await session.open('size=96x96&stats=1');
-    await app.page.waitForFunction(() => /\d fps/.test(document.querySelector('#frame-stats')?.textContent ?? ''), { timeout: 10_000 });
+    await app.page.waitForFunction(() => /\d fps/.test(document.querySelector('#frame-stats')?.textContent ?? ''), {
+      timeout: 10_000,
+    });
     const text = await app.page.$eval('#frame-stats', (el) => el.textContent ?? '');
     expect(text).toMatch(/^(GPU|frame) \d+\.\d ms · \d+ fps$/);
     const overlaps = await app.page.evaluate(() => {
@@ -128,7 +135,9 @@ describe('frame-time display', () => {
     });
     expect(overlaps).toBe(false);
     await app.page.evaluate(() => window.torusApp.set({ animate: '0' }));
-    await app.page.waitForFunction(() => /idle/.test(document.querySelector('#frame-stats')?.textContent ?? ''), { timeout: 10_000 });
+    await app.page.waitForFunction(() => /idle/.test(document.querySelector('#frame-stats')?.textContent ?? ''), {
+      timeout: 10_000,
+    });
     expect(app.problems).toEqual([]);
     await app.page.close();
   });

@@ -27,22 +27,50 @@ const MAX_QUERY_LENGTH = 15_000;
 const LONG_URL_EVERY = 4;
 /** What a set is put back to after it failed, so that the next set answers only for itself. */
 const BASELINE = {
-  R: '1', r: '0.4', eye: '0,0,0', target: '0,0,0', fov: '45', tilt: '28', spin: '20', light: '50,40', lightFrame: 'object',
-  pattern: 'checkered', texture: '1', view: 'shaded', aa: '0', filter: 'nearest', size: '48x48', animate: '0', solver: 'robust',
-  specular: '1', shininess: '40', shadows: '1',
+  R: '1',
+  r: '0.4',
+  eye: '0,0,0',
+  target: '0,0,0',
+  fov: '45',
+  tilt: '28',
+  spin: '20',
+  light: '50,40',
+  lightFrame: 'object',
+  pattern: 'checkered',
+  texture: '1',
+  view: 'shaded',
+  aa: '0',
+  filter: 'nearest',
+  size: '48x48',
+  animate: '0',
+  solver: 'robust',
+  specular: '1',
+  shininess: '40',
+  shadows: '1',
 };
 
 /** The named parameters on first load (headless Chromium does not prefer reduced motion; under automation the frame-time display starts off). */
 const DEFAULT_NAMES: ReportedState = {
-  view: 'shaded', pattern: 'checkered', filter: 'nearest', lightFrame: 'object', solver: 'robust',
-  texture: '1', aa: '1', animate: '1', stats: '0', specular: '1', shadows: '1',
+  view: 'shaded',
+  pattern: 'checkered',
+  filter: 'nearest',
+  lightFrame: 'object',
+  solver: 'robust',
+  texture: '1',
+  aa: '1',
+  animate: '1',
+  stats: '0',
+  specular: '1',
+  shadows: '1',
 };
 
 const tally = { run: 0, passed: 0 };
 
 /** A set as readable text: long strings shortened. */
 function shown(value: unknown): string {
-  return JSON.stringify(value, (_key, v: unknown) => (typeof v === 'string' && v.length > 80 ? `${v.slice(0, 40)}…(${v.length} chars)` : v));
+  return JSON.stringify(value, (_key, v: unknown) =>
+    typeof v === 'string' && v.length > 80 ? `${v.slice(0, 40)}…(${v.length} chars)` : v,
+  );
 }
 
 /** An object keeps the last value of a repeated name; a URL's first occurrence counts. */

@@ -18,7 +18,9 @@ afterAll(async () => session?.close());
 async function axeViolations(page: Page): Promise<string[]> {
   await page.addScriptTag({ path: axePath });
   const violations = await page.evaluate(async () => {
-    const axe = (window as unknown as { axe: { run(): Promise<{ violations: { id: string; nodes: { target: string[] }[] }[] }> } }).axe;
+    const axe = (
+      window as unknown as { axe: { run(): Promise<{ violations: { id: string; nodes: { target: string[] }[] }[] }> } }
+    ).axe;
     const result = await axe.run();
     return result.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
   });
@@ -50,7 +52,9 @@ describe('phone-sized viewport', () => {
   it('keeps every control visible and reachable without sideways scrolling', async () => {
     const app = await session.open('animate=0', { width: 390, height: 844, deviceScaleFactor: 1 });
     const layout = await app.page.evaluate(() => {
-      const controls = [...document.querySelectorAll<HTMLElement>('button, select, input:not([type=file]):not([hidden])')].filter((el) => !el.closest('[hidden]'));
+      const controls = [
+        ...document.querySelectorAll<HTMLElement>('button, select, input:not([type=file]):not([hidden])'),
+      ].filter((el) => !el.closest('[hidden]'));
       const outside = controls.filter((el) => {
         const r = el.getBoundingClientRect();
         return r.width === 0 || r.left < 0 || r.right > window.innerWidth;
@@ -84,14 +88,22 @@ describe('accessibility (axe-core)', () => {
     ['phone', 390, 844],
   ] as const) {
     it(`has no violations on the ${name} layout`, async () => {
-      const app = await session.open('animate=0', { width, height, beforeNavigation: (page) => page.setBypassCSP(true) });
+      const app = await session.open('animate=0', {
+        width,
+        height,
+        beforeNavigation: (page) => page.setBypassCSP(true),
+      });
       expect(await axeViolations(app.page)).toEqual([]);
       await app.page.close();
     });
   }
 
   it('has no violations with a notice shown', async () => {
-    const app = await session.open('animate=0&fov=wide', { width: 1000, height: 700, beforeNavigation: (page) => page.setBypassCSP(true) });
+    const app = await session.open('animate=0&fov=wide', {
+      width: 1000,
+      height: 700,
+      beforeNavigation: (page) => page.setBypassCSP(true),
+    });
     await app.page.evaluate(() => window.torusApp.set({ pattern: 'waves' }));
     expect(await axeViolations(app.page)).toEqual([]);
     await app.page.close();

@@ -24,7 +24,8 @@ async function recordViolations(page: Page, consoleLines: string[]): Promise<voi
     (window as unknown as { cspViolations: typeof violations }).cspViolations = violations;
     window.addEventListener(
       'securitypolicyviolation',
-      (event) => violations.push({ directive: event.effectiveDirective, blocked: event.blockedURI, sample: event.sample }),
+      (event) =>
+        violations.push({ directive: event.effectiveDirective, blocked: event.blockedURI, sample: event.sample }),
       true,
     );
   });
@@ -59,11 +60,19 @@ afterAll(async () => session?.close());
 describe('content security policy', () => {
   it('is a meta tag ahead of every script that allows only the page’s own scripts', async () => {
     const meta = await app.page.evaluate(() => {
-      const tags = [...document.querySelectorAll('meta')].filter((m) => m.httpEquiv.toLowerCase() === 'content-security-policy');
+      const tags = [...document.querySelectorAll('meta')].filter(
+        (m) => m.httpEquiv.toLowerCase() === 'content-security-policy',
+      );
       const first = tags[0];
       const script = document.querySelector('script');
-      const beforeScripts = !!first && (!script || !!(first.compareDocumentPosition(script) & Node.DOCUMENT_POSITION_FOLLOWING));
-      return { count: tags.length, content: first?.content ?? '', inHead: first?.parentElement === document.head, beforeScripts };
+      const beforeScripts =
+        !!first && (!script || !!(first.compareDocumentPosition(script) & Node.DOCUMENT_POSITION_FOLLOWING));
+      return {
+        count: tags.length,
+        content: first?.content ?? '',
+        inHead: first?.parentElement === document.head,
+        beforeScripts,
+      };
     });
     expect(meta.count, 'CSP meta tags').toBe(1);
     expect(meta.inHead).toBe(true);
@@ -72,7 +81,17 @@ describe('content security policy', () => {
     const scriptSources = policy.get('script-src');
     expect(scriptSources, `script-src in "${meta.content}"`).toBeDefined();
     expect(scriptSources).toContain("'self'");
-    for (const loophole of ["'unsafe-inline'", "'unsafe-eval'", "'unsafe-hashes'", "'wasm-unsafe-eval'", '*', 'data:', 'blob:', 'http:', 'https:']) {
+    for (const loophole of [
+      "'unsafe-inline'",
+      "'unsafe-eval'",
+      "'unsafe-hashes'",
+      "'wasm-unsafe-eval'",
+      '*',
+      'data:',
+      'blob:',
+      'http:',
+      'https:',
+    ]) {
       expect(scriptSources, `script-src allows ${loophole}`).not.toContain(loophole);
     }
     expect(policy.get('object-src')).toEqual(["'none'"]);
@@ -84,7 +103,15 @@ describe('content security policy', () => {
     await page.evaluate(async () => {
       const api = window.torusApp;
       await api.frame();
-      for (const params of [{ texture: '0' }, { texture: '1' }, { pattern: 'geometric' }, { pattern: 'waves' }, { pattern: 'checkered' }, { view: 'normal' }, { view: 'shaded', aa: '1' }]) {
+      for (const params of [
+        { texture: '0' },
+        { texture: '1' },
+        { pattern: 'geometric' },
+        { pattern: 'waves' },
+        { pattern: 'checkered' },
+        { view: 'normal' },
+        { view: 'shaded', aa: '1' },
+      ]) {
         await api.set(params);
         await api.frame();
       }

@@ -17,7 +17,6 @@ beforeAll(async () => {
 });
 afterAll(async () => session?.close());
 
-
 async function press(page: Page, selector: string, key: 'ArrowRight' | 'ArrowLeft' | 'End' | 'Home', times = 1) {
   await page.focus(selector);
   for (let k = 0; k < times; k++) await page.keyboard.press(key);

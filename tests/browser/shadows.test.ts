@@ -40,8 +40,18 @@ const SCENES: readonly ShadowScene[] = [
   scene('grazing-sun', 'light 4° above the plane', { light: [100, 4] }),
   scene('from-below', 'light from below, tilted torus', { light: [-60, -25], tilt: 35, spin: 20 }),
   scene('fat-tube', 'r/R 0.8 under a low light', { minorRadius: 0.8, light: [200, 10], eye: [0, 3, 4] }),
-  scene('thin-tube', 'r/R 0.12 seen close', { minorRadius: 0.12, eye: [0.5, 0.45, 1.6], target: [0, 0, 0.6], light: [170, 6] }),
-  scene('object-light', 'light in the torus frame, tilted and spun', { lightFrame: 'object', light: [250, 20], tilt: 60, spin: -30 }),
+  scene('thin-tube', 'r/R 0.12 seen close', {
+    minorRadius: 0.12,
+    eye: [0.5, 0.45, 1.6],
+    target: [0, 0, 0.6],
+    light: [170, 6],
+  }),
+  scene('object-light', 'light in the torus frame, tilted and spun', {
+    lightFrame: 'object',
+    light: [250, 20],
+    tilt: 60,
+    spin: -30,
+  }),
 ];
 
 const CODES: [number, number, number][] = [
@@ -78,7 +88,11 @@ describe('self-shadowing against the float64 shadow mask', () => {
       const toLight: Vec3 = s.lightFrame === 'object' ? light : apply(transpose(pose), light);
       const reference = renderReferenceShadows(s, toLight);
       const ambiguous = renderReference(s).ambiguous;
-      await app.page.evaluate((p) => window.torusApp.set(p), { ...referenceSceneParams(s), light: s.light.join(','), lightFrame: s.lightFrame });
+      await app.page.evaluate((p) => window.torusApp.set(p), {
+        ...referenceSceneParams(s),
+        light: s.light.join(','),
+        lightFrame: s.lightFrame,
+      });
       const image = await readCanvas(app.page);
       saveScreenshot(`shadow-${s.name}`, image);
       const ours = decode(image);

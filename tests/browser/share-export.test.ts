@@ -18,7 +18,9 @@ const downloads = resolve(OUTPUT_DIR, 'downloads');
 beforeAll(async () => {
   session = await BrowserSession.start();
   const origin = new URL(session.url()).origin;
-  await session.browser.defaultBrowserContext().overridePermissions(origin, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
+  await session.browser
+    .defaultBrowserContext()
+    .overridePermissions(origin, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
   app = await session.open('', VIEWPORT);
 });
 afterAll(async () => session?.close());
@@ -42,7 +44,9 @@ describe('the address', () => {
     for (const fov of ['30', '35', '40']) await app.page.evaluate((f) => window.torusApp.set({ fov: f }), fov);
     await app.page.evaluate(() => window.torusApp.set({ pattern: 'waves', light: '120,25' }));
     // The address follows within a moment (it is replaced at most every 200 ms).
-    await app.page.waitForFunction(() => new URLSearchParams(location.search).get('light') === '120,25', { timeout: 5000 });
+    await app.page.waitForFunction(() => new URLSearchParams(location.search).get('light') === '120,25', {
+      timeout: 5000,
+    });
     const query = new URLSearchParams(await app.page.evaluate(() => location.search));
     expect(query.get('fov')).toBe('40');
     expect(query.get('pattern')).toBe('waves');
@@ -55,7 +59,9 @@ describe('Copy link', () => {
   it('copies a link that reproduces the paused picture exactly', async () => {
     await settle(app.page, 600);
     // A fixed drawing buffer: the notices and status line may move the page's layout.
-    await app.page.evaluate(() => window.torusApp.set({ animate: '0', eye: '2.1,1.7,3.2', texture: '1', spinSpeed: '31', size: '400x300' }));
+    await app.page.evaluate(() =>
+      window.torusApp.set({ animate: '0', eye: '2.1,1.7,3.2', texture: '1', spinSpeed: '31', size: '400x300' }),
+    );
     await app.page.click('#copy-link');
     await settle(app.page, 100);
     const link = await app.page.evaluate(() => navigator.clipboard.readText());
@@ -106,7 +112,9 @@ describe('Save PNG', () => {
   });
 
   it('offers only sizes within the device limit', async () => {
-    const sizes = await app.page.$$eval('#export-size option', (list) => list.map((o) => (o as HTMLOptionElement).value));
+    const sizes = await app.page.$$eval('#export-size option', (list) =>
+      list.map((o) => (o as HTMLOptionElement).value),
+    );
     expect(sizes).toEqual(['canvas', '1920x1080', '2560x1440', '3840x2160', '7680x4320']);
     expect(app.problems).toEqual([]);
   });

@@ -29,7 +29,11 @@ async function countGpuObjects(page: Page): Promise<void> {
         return (original as (...a: unknown[]) => unknown).apply(this, args);
       };
     }
-    for (const [type, proto] of [['buffer', GPUBuffer.prototype], ['texture', GPUTexture.prototype], ['querySet', GPUQuerySet.prototype]] as const) {
+    for (const [type, proto] of [
+      ['buffer', GPUBuffer.prototype],
+      ['texture', GPUTexture.prototype],
+      ['querySet', GPUQuerySet.prototype],
+    ] as const) {
       const destroy = proto.destroy;
       (proto as { destroy: () => void }).destroy = function (this: unknown) {
         bump(`destroy:${type}`);
@@ -39,7 +43,8 @@ async function countGpuObjects(page: Page): Promise<void> {
   });
 }
 
-const gpuObjects = (page: Page) => page.evaluate(() => ({ ...(window as unknown as { gpuObjects: Record<string, number> }).gpuObjects }));
+const gpuObjects = (page: Page) =>
+  page.evaluate(() => ({ ...(window as unknown as { gpuObjects: Record<string, number> }).gpuObjects }));
 
 /** Objects alive by the counts: buffers, textures and query sets created minus destroyed. */
 function live(counts: Record<string, number>): number {
@@ -51,7 +56,11 @@ function live(counts: Record<string, number>): number {
 /** Creations of objects without destroy(): pipelines, bind groups, samplers, modules, layouts. */
 function permanent(counts: Record<string, number>): number {
   return Object.entries(counts)
-    .filter(([name]) => name.startsWith('create') && !['createBuffer', 'createTexture', 'createQuerySet', 'createCommandEncoder', 'createView'].includes(name))
+    .filter(
+      ([name]) =>
+        name.startsWith('create') &&
+        !['createBuffer', 'createTexture', 'createQuerySet', 'createCommandEncoder', 'createView'].includes(name),
+    )
     .reduce((sum, [, n]) => sum + n, 0);
 }
 
@@ -111,7 +120,9 @@ describe('soak', () => {
       heapGrowthMB: (end.heap - warm.heap) / 1024 / 1024,
     };
     console.log(`soak: ${JSON.stringify(report)}`);
-    expect(live(end.counts), `buffers and textures alive: ${JSON.stringify(end.counts)}`).toBeLessThanOrEqual(live(warm.counts));
+    expect(live(end.counts), `buffers and textures alive: ${JSON.stringify(end.counts)}`).toBeLessThanOrEqual(
+      live(warm.counts),
+    );
     expect(report.permanentCreatedAfterWarmUp).toBe(0);
     expect(report.heapGrowthMB).toBeLessThan(5);
     expect(app.problems).toEqual([]);

@@ -42,11 +42,14 @@ const results: string[] = [];
 
 beforeAll(async () => {
   session = await BrowserSession.start();
-  app = await session.open(`size=${SIZE[0]}x${SIZE[1]}&animate=0&tilt=0&spin=0&light=${LIGHT.join(',')}&lightFrame=world&specular=0&shadows=0&aa=0`);
+  app = await session.open(
+    `size=${SIZE[0]}x${SIZE[1]}&animate=0&tilt=0&spin=0&light=${LIGHT.join(',')}&lightFrame=world&specular=0&shadows=0&aa=0`,
+  );
 });
 afterAll(async () => {
   await session?.close();
-  if (results.length) console.log(`\nTexture filtering against the supersampled reference (sRGB levels):\n${results.join('\n')}`);
+  if (results.length)
+    console.log(`\nTexture filtering against the supersampled reference (sRGB levels):\n${results.join('\n')}`);
 });
 
 const scene = (view: View): ReferenceScene => ({
@@ -62,7 +65,13 @@ const scene = (view: View): ReferenceScene => ({
 });
 
 async function render(page: Page, view: View, filter: Filter, extra: Record<string, string> = {}): Promise<Image> {
-  await page.evaluate((p) => window.torusApp.set(p), { eye: view.eye.join(','), target: view.target.join(','), fov: String(view.fov), filter, ...extra });
+  await page.evaluate((p) => window.torusApp.set(p), {
+    eye: view.eye.join(','),
+    target: view.target.join(','),
+    fov: String(view.fov),
+    filter,
+    ...extra,
+  });
   return readCanvas(page);
 }
 
@@ -72,7 +81,8 @@ function errorMap(image: Image, reference: TexturedReference): Float64Array {
   for (let k = 0; k < out.length; k++) {
     if (!reference.interior[k]) continue;
     let e = 0;
-    for (let c = 0; c < 3; c++) e = Math.max(e, Math.abs((image.data[k * 4 + c] ?? 0) - (reference.image.data[k * 4 + c] ?? 0)));
+    for (let c = 0; c < 3; c++)
+      e = Math.max(e, Math.abs((image.data[k * 4 + c] ?? 0) - (reference.image.data[k * 4 + c] ?? 0)));
     out[k] = e;
   }
   return out;
@@ -83,7 +93,11 @@ function errorMap(image: Image, reference: TexturedReference): Float64Array {
  * pixels): worse than max(12, 3 × their median + 6) levels. A seam is a line of such pixels;
  * filtering that is merely blurrier than the reference is blurrier all around and shows none.
  */
-function seamOutliers(errors: Float64Array, reference: TexturedReference, width: number): { seam: number; outliers: number } {
+function seamOutliers(
+  errors: Float64Array,
+  reference: TexturedReference,
+  width: number,
+): { seam: number; outliers: number } {
   let seam = 0;
   let outliers = 0;
   const height = errors.length / width;
@@ -96,7 +110,8 @@ function seamOutliers(errors: Float64Array, reference: TexturedReference, width:
       for (let di = -2; di <= 2; di++) {
         const [x, y] = [i + di, j + dj];
         const q = y * width + x;
-        if (x < 0 || y < 0 || x >= width || y >= height || reference.seam[q] || Number.isNaN(errors[q] ?? NaN)) continue;
+        if (x < 0 || y < 0 || x >= width || y >= height || reference.seam[q] || Number.isNaN(errors[q] ?? NaN))
+          continue;
         around.push(errors[q] ?? 0);
       }
     }
@@ -106,7 +121,8 @@ function seamOutliers(errors: Float64Array, reference: TexturedReference, width:
   return { seam, outliers };
 }
 
-const percentile = (values: number[], p: number) => [...values].sort((a, b) => a - b)[Math.floor((values.length - 1) * p)] ?? 0;
+const percentile = (values: number[], p: number) =>
+  [...values].sort((a, b) => a - b)[Math.floor((values.length - 1) * p)] ?? 0;
 const mean = (values: number[]) => values.reduce((a, b) => a + b, 0) / Math.max(1, values.length);
 
 describe('no seam where u or v wraps', () => {
@@ -127,7 +143,9 @@ describe('no seam where u or v wraps', () => {
         const { seam, outliers } = seamOutliers(errorMap(image, reference), reference, SIZE[0]);
         results.push(`${view.name} ${filter}: ${seam} seam pixels, ${outliers} far worse than their neighbours`);
         expect(seam, 'the view straddles the wrap line').toBeGreaterThan(50);
-        expect(outliers / seam, `${filter}: share of seam pixels far worse than their neighbours`).toBeLessThanOrEqual(0.03);
+        expect(outliers / seam, `${filter}: share of seam pixels far worse than their neighbours`).toBeLessThanOrEqual(
+          0.03,
+        );
       }
     });
   }

@@ -95,7 +95,9 @@ describe('an image wider than the GPU allows', () => {
   it('is scaled down to fit, and says so', async () => {
     await upload(app.page, files.wide);
     await until(async () => (await appState(app.page)).pattern === 'image-2', 'the wide image to be chosen');
-    expect((await notices(app.page)).join('\n')).toMatch(/9000×8, larger than this GPU allows \(8192\); it was scaled down/);
+    expect((await notices(app.page)).join('\n')).toMatch(
+      /9000×8, larger than this GPU allows \(8192\); it was scaled down/,
+    );
   });
 });
 
@@ -104,10 +106,15 @@ describe('a 16000 × 16000 PNG', () => {
     const before = (await appState(app.page)).pattern;
     const count = await app.page.$$eval('#pattern option', (list) => list.length);
     await upload(app.page, hugePng());
-    await until(async () => (await notices(app.page)).some((n) => /huge-16000\.png/.test(n) || /16000×16000/.test(n)), 'a notice about the huge image');
+    await until(
+      async () => (await notices(app.page)).some((n) => /huge-16000\.png/.test(n) || /16000×16000/.test(n)),
+      'a notice about the huge image',
+    );
     const said = (await notices(app.page)).join('\n');
     const pattern = (await appState(app.page)).pattern;
-    console.log(`16000 × 16000 PNG: ${pattern === before ? 'refused' : 'scaled down'}; the page said: ${said.split('\n').pop()}`);
+    console.log(
+      `16000 × 16000 PNG: ${pattern === before ? 'refused' : 'scaled down'}; the page said: ${said.split('\n').pop()}`,
+    );
     if (pattern === before) {
       expect(said).toMatch(/huge-16000\.png (could not be decoded|is too large)/);
       expect(await app.page.$$eval('#pattern option', (list) => list.length)).toBe(count);
@@ -128,10 +135,16 @@ describe('drop and paste', () => {
         const transfer = new DataTransfer();
         transfer.items.add(new File([bytes], fileName, { type: 'image/png' }));
         if (kind === 'drop') {
-          document.body.dispatchEvent(new DragEvent('dragover', { dataTransfer: transfer, bubbles: true, cancelable: true }));
-          document.body.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+          document.body.dispatchEvent(
+            new DragEvent('dragover', { dataTransfer: transfer, bubbles: true, cancelable: true }),
+          );
+          document.body.dispatchEvent(
+            new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }),
+          );
         } else {
-          document.dispatchEvent(new ClipboardEvent('paste', { clipboardData: transfer, bubbles: true, cancelable: true }));
+          document.dispatchEvent(
+            new ClipboardEvent('paste', { clipboardData: transfer, bubbles: true, cancelable: true }),
+          );
         }
       },
       pngBase64,
@@ -141,7 +154,8 @@ describe('drop and paste', () => {
   }
 
   /** The name the next user image will get. */
-  const nextImage = async (page: Page) => `image-${(await page.$$eval('#pattern option', (list) => list.length)) - 3 + 1}`;
+  const nextImage = async (page: Page) =>
+    `image-${(await page.$$eval('#pattern option', (list) => list.length)) - 3 + 1}`;
 
   it('takes an image dropped on the page', async () => {
     const name = await nextImage(app.page);

@@ -48,7 +48,11 @@ export function scoreNormals(image: Image, reference: ReferenceImage): { score: 
     } else if (reference.hit[k]) {
       hits++;
       const shown: Vec3 = [(2 * r) / 255 - 1, (2 * g) / 255 - 1, (2 * b) / 255 - 1];
-      const expected: Vec3 = [reference.normal[k * 3] ?? 0, reference.normal[k * 3 + 1] ?? 0, reference.normal[k * 3 + 2] ?? 0];
+      const expected: Vec3 = [
+        reference.normal[k * 3] ?? 0,
+        reference.normal[k * 3 + 1] ?? 0,
+        reference.normal[k * 3 + 2] ?? 0,
+      ];
       const error = angleDegrees(shown, expected);
       maxNormalError = Math.max(maxNormalError, error);
       if (error > MAX_NORMAL_ERROR_DEGREES) {

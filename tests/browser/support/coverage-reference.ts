@@ -17,12 +17,14 @@ export function renderCoverageReference(scene: ReferenceScene, samples = 16): Fl
   const centre = new Uint8Array(width * height);
   for (let j = 0; j < height; j++) for (let i = 0; i < width; i++) centre[j * width + i] = hitsAt(centres, i, j);
   const fine = referenceCamera({ ...scene, width: width * samples, height: height * samples });
-  const corner = (i: number, j: number) => hitsAt(fine, Math.min(i * samples, width * samples - 1), Math.min(j * samples, height * samples - 1));
+  const corner = (i: number, j: number) =>
+    hitsAt(fine, Math.min(i * samples, width * samples - 1), Math.min(j * samples, height * samples - 1));
   const coverage = new Float64Array(width * height);
   for (let j = 0; j < height; j++) {
     for (let i = 0; i < width; i++) {
       const own = centre[j * width + i] ?? 0;
-      let uniform = corner(i, j) === own && corner(i + 1, j) === own && corner(i, j + 1) === own && corner(i + 1, j + 1) === own;
+      let uniform =
+        corner(i, j) === own && corner(i + 1, j) === own && corner(i, j + 1) === own && corner(i + 1, j + 1) === own;
       for (let dj = -1; dj <= 1 && uniform; dj++) {
         for (let di = -1; di <= 1 && uniform; di++) {
           const [x, y] = [i + di, j + dj];
@@ -34,7 +36,8 @@ export function renderCoverageReference(scene: ReferenceScene, samples = 16): Fl
         continue;
       }
       let hits = 0;
-      for (let sj = 0; sj < samples; sj++) for (let si = 0; si < samples; si++) hits += hitsAt(fine, i * samples + si, j * samples + sj);
+      for (let sj = 0; sj < samples; sj++)
+        for (let si = 0; si < samples; si++) hits += hitsAt(fine, i * samples + si, j * samples + sj);
       coverage[j * width + i] = hits / (samples * samples);
     }
   }

@@ -19,7 +19,9 @@ function readSize(trimmed: string): string | undefined {
   const match = /^(\d+)x(\d+)$/.exec(trimmed);
   if (!match) return undefined;
   const [width, height] = [Number(match[1]), Number(match[2])];
-  return width >= 1 && height >= 1 && width <= MAX_CANVAS_SIDE && height <= MAX_CANVAS_SIDE ? `${width}x${height}` : undefined;
+  return width >= 1 && height >= 1 && width <= MAX_CANVAS_SIDE && height <= MAX_CANVAS_SIDE
+    ? `${width}x${height}`
+    : undefined;
 }
 
 function read(name: string, trimmed: string): string | undefined {
@@ -47,7 +49,8 @@ export function expectedNames(previous: ReportedState, entries: readonly TextEnt
 export function nameMismatches(state: ReportedState, expected: Map<string, string | undefined>): string[] {
   const found: string[] = [];
   for (const [name, value] of expected) {
-    if (state[name] !== value) found.push(`${name} is ${JSON.stringify(state[name])}, expected ${JSON.stringify(value)}`);
+    if (state[name] !== value)
+      found.push(`${name} is ${JSON.stringify(state[name])}, expected ${JSON.stringify(value)}`);
   }
   return found;
 }

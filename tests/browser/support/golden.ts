@@ -44,6 +44,8 @@ export function expectGolden(name: string, image: Image, path = resolve(GOLDEN_D
     writePng(resolve(dir, `${name}.actual.png`), image);
     writePng(resolve(dir, `${name}.expected.png`), expected);
     writePng(resolve(dir, `${name}.diff.png`), diff);
-    throw new Error(`${name}: ${differing} pixels differ by more than ${CHANNEL_TOLERANCE}/255 (max ${maxDelta}; ${allowed} allowed); see ${dir}`);
+    throw new Error(
+      `${name}: ${differing} pixels differ by more than ${CHANNEL_TOLERANCE}/255 (max ${maxDelta}; ${allowed} allowed); see ${dir}`,
+    );
   }
 }

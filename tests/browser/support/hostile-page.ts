@@ -20,13 +20,26 @@ export function applyInPage(page: Page, set: HostileSet): Promise<{ state: Repor
       if ('text' in value) return value.text;
       if ('number' in value) return Number(value.number);
       const others: Record<string, () => unknown> = {
-        null: () => null, undefined: () => undefined, true: () => true, false: () => false, numberArray: () => [1, 2, 3],
-        emptyArray: () => [], object: () => ({ value: 1 }), symbol: () => Symbol('hostile'), bigint: () => BigInt(10), function: () => () => 1,
+        null: () => null,
+        undefined: () => undefined,
+        true: () => true,
+        false: () => false,
+        numberArray: () => [1, 2, 3],
+        emptyArray: () => [],
+        object: () => ({ value: 1 }),
+        symbol: () => Symbol('hostile'),
+        bigint: () => BigInt(10),
+        function: () => () => 1,
       };
       return others[value.other]?.();
     };
     const object = Object.fromEntries(entries.map(([name, value]) => [name, build(value)]));
-    const notObject: Record<string, unknown> = { null: null, text: 'R=2&view=normal', number: 42, array: ['view', 'normal'] };
+    const notObject: Record<string, unknown> = {
+      null: null,
+      text: 'R=2&view=normal',
+      number: 42,
+      array: ['view', 'normal'],
+    };
     const params = (shape === 'object' ? object : notObject[shape]) as Record<string, unknown>;
     let error: string | null = null;
     try {
@@ -43,7 +56,10 @@ export function applyInPage(page: Page, set: HostileSet): Promise<{ state: Repor
  * The canvas has the state's size; then, with the torus framed (eye = target falls back to the
  * fitted view, by the contract) in a view that must show it, the picture is not blank.
  */
-export async function pictureProblems(page: Page, state: ReportedState): Promise<{ problems: string[]; state: ReportedState }> {
+export async function pictureProblems(
+  page: Page,
+  state: ReportedState,
+): Promise<{ problems: string[]; state: ReportedState }> {
   const problems: string[] = [];
   const size = fixedSize(state);
   const image = await readCanvas(page);
@@ -53,7 +69,13 @@ export async function pictureProblems(page: Page, state: ReportedState): Promise
   const R = Number(state.R);
   // A tube under 5 % of R, a wide fov, the diagnostic solver or a sliver of a canvas may rightly
   // miss every pixel centre.
-  const framing: Record<string, string> = { eye: '0,0,0', target: '0,0,0', view: 'shaded', fov: '45', solver: 'robust' };
+  const framing: Record<string, string> = {
+    eye: '0,0,0',
+    target: '0,0,0',
+    view: 'shaded',
+    fov: '45',
+    solver: 'robust',
+  };
   if (Number(state.r) < 0.05 * R) framing.r = String(0.4 * R);
   if (image.width < MIN_PICTURE_SIDE || image.height < MIN_PICTURE_SIDE) framing.size = '48x48';
   const framed = await page.evaluate(async (params) => {

@@ -5,11 +5,21 @@
 
 import type { Random } from '../../support/random';
 import { logUniform, uniform } from '../../support/random';
-import { EXTREME_NUMBERS, MARKUP, RAW_QUERY_PIECES, STRANGE_NAMES, between, hostileText, longText, pick } from './hostile-values';
+import {
+  EXTREME_NUMBERS,
+  MARKUP,
+  RAW_QUERY_PIECES,
+  STRANGE_NAMES,
+  between,
+  hostileText,
+  longText,
+  pick,
+} from './hostile-values';
 
 /** A value as handed to set(): text, a JS number (written with String()), or another JS type. */
 export type WireValue = { readonly text: string } | { readonly number: string } | { readonly other: OtherValue };
-export type OtherValue = 'null' | 'undefined' | 'true' | 'false' | 'numberArray' | 'emptyArray' | 'object' | 'symbol' | 'bigint' | 'function';
+export type OtherValue =
+  'null' | 'undefined' | 'true' | 'false' | 'numberArray' | 'emptyArray' | 'object' | 'symbol' | 'bigint' | 'function';
 export type Entry = readonly [name: string, value: WireValue];
 
 /** What set() receives: normally an object of the entries; sometimes not an object at all. */
@@ -30,7 +40,18 @@ const CHOICES: Record<string, readonly string[]> = {
 };
 const SWITCH_NAMES = ['texture', 'aa', 'animate', 'stats', 'specular', 'shadows'];
 const KNOWN_NAMES = [...NUMBER_NAMES, 'eye', 'target', 'light', 'size', ...Object.keys(CHOICES), ...SWITCH_NAMES];
-const OTHER_VALUES: readonly OtherValue[] = ['null', 'undefined', 'true', 'false', 'numberArray', 'emptyArray', 'object', 'symbol', 'bigint', 'function'];
+const OTHER_VALUES: readonly OtherValue[] = [
+  'null',
+  'undefined',
+  'true',
+  'false',
+  'numberArray',
+  'emptyArray',
+  'object',
+  'symbol',
+  'bigint',
+  'function',
+];
 
 const text = (t: string): WireValue => ({ text: t });
 const number = (n: number): WireValue => ({ number: Object.is(n, -0) ? '-0' : String(n) });
@@ -61,13 +82,56 @@ function plausiblePoint(random: Random): string {
   return parts.join(',');
 }
 
-const WRONG_VECTORS = ['1,2', '1,2,3,4', '1,,3', ',,', '1;2;3', '1 2 3', '(1,2,3)', '[1,2,3]', '1,2,NaN', ' 1 , 2 , 3 ', '0,0,0', '-0,0,0', ''];
+const WRONG_VECTORS = [
+  '1,2',
+  '1,2,3,4',
+  '1,,3',
+  ',,',
+  '1;2;3',
+  '1 2 3',
+  '(1,2,3)',
+  '[1,2,3]',
+  '1,2,NaN',
+  ' 1 , 2 , 3 ',
+  '0,0,0',
+  '-0,0,0',
+  '',
+];
 
 function plausibleSize(random: Random): string {
   // Accepted sizes stay small: SwiftShader draws every pixel on the CPU.
-  const accepted = [`${between(random, 1, 64)}x${between(random, 1, 64)}`, '1x1', '4096x1', '1x4096', ' 32x32 ', '016x016', '64x8'];
-  const rejected = ['0x0', '99999x1', '4097x1', '1x0', '-1x5', '48X48', '48x48x48', '48 x 48', '1e2x1e2', 'NaNxNaN', 'x', '', '48',
-    '48x', 'x48', '48,48', '٤٨x٤٨', '１x１', '4096x4097', '99999999999999999999x1', '32x32px'];
+  const accepted = [
+    `${between(random, 1, 64)}x${between(random, 1, 64)}`,
+    '1x1',
+    '4096x1',
+    '1x4096',
+    ' 32x32 ',
+    '016x016',
+    '64x8',
+  ];
+  const rejected = [
+    '0x0',
+    '99999x1',
+    '4097x1',
+    '1x0',
+    '-1x5',
+    '48X48',
+    '48x48x48',
+    '48 x 48',
+    '1e2x1e2',
+    'NaNxNaN',
+    'x',
+    '',
+    '48',
+    '48x',
+    'x48',
+    '48,48',
+    '٤٨x٤٨',
+    '１x１',
+    '4096x4097',
+    '99999999999999999999x1',
+    '32x32px',
+  ];
   return random() < 0.6 ? pick(random, accepted) : pick(random, rejected);
 }
 
@@ -92,7 +156,10 @@ function choiceValue(random: Random, name: string): WireValue {
 
 function switchValue(random: Random): WireValue {
   const roll = random();
-  if (roll < 0.5) return text(pick(random, ['0', '1', ' 1 ', '1.0', '0x1', '01', '1e0', '2', '-1', 'true', 'on', 'yes', '', 'O', 'l']));
+  if (roll < 0.5)
+    return text(
+      pick(random, ['0', '1', ' 1 ', '1.0', '0x1', '01', '1e0', '2', '-1', 'true', 'on', 'yes', '', 'O', 'l']),
+    );
   if (roll < 0.7) return number(pick(random, [0, 1, 2, -0, NaN, 0.5]));
   return text(hostileText(random));
 }
@@ -107,9 +174,21 @@ export function valueFor(random: Random, name: string): WireValue {
     const n = plausibleNumber(random, name);
     return random() < 0.5 ? number(n) : text(String(n));
   }
-  if (name === 'eye' || name === 'target') return text(random() < 0.7 ? plausiblePoint(random) : pick(random, WRONG_VECTORS));
+  if (name === 'eye' || name === 'target')
+    return text(random() < 0.7 ? plausiblePoint(random) : pick(random, WRONG_VECTORS));
   if (name === 'light') {
-    return text(pick(random, [`${uniform(random, -360, 360)},${uniform(random, -90, 90)}`, '10,90', '10,-90', '10,90.0001', '1e308,0', '10', '1,2,3', 'NaN,0']));
+    return text(
+      pick(random, [
+        `${uniform(random, -360, 360)},${uniform(random, -90, 90)}`,
+        '10,90',
+        '10,-90',
+        '10,90.0001',
+        '1e308,0',
+        '10',
+        '1,2,3',
+        'NaN,0',
+      ]),
+    );
   }
   if (name === 'size') return random() < 0.9 ? text(plausibleSize(random)) : number(48);
   if (Object.hasOwn(CHOICES, name)) return choiceValue(random, name);
@@ -128,22 +207,58 @@ function randomName(random: Random): string {
 function pairedEntries(random: Random): Entry[] {
   const R = logUniform(random, 1e-4, 1e4);
   const pairs: (() => Entry[])[] = [
-    () => [['R', number(R)], ['r', number(R)]],
-    () => [['R', number(R)], ['r', number(R * uniform(random, 1, 10))]],
-    () => [['R', number(R)], ['r', number(-R * random())]],
-    () => [['R', number(R)], ['r', number(0)]],
-    () => [['R', number(R)], ['r', number(1e-4 * R)]],
-    () => [['R', number(R)], ['r', number(0.9e-4 * R)]],
-    () => [['R', number(R)], ['r', number(1e-9 * R)]],
-    () => [['R', number(R)], ['r', number(R * (1 - 1e-12))]],
-    () => [['R', text('-1')], ['r', text('-2')]],
+    () => [
+      ['R', number(R)],
+      ['r', number(R)],
+    ],
+    () => [
+      ['R', number(R)],
+      ['r', number(R * uniform(random, 1, 10))],
+    ],
+    () => [
+      ['R', number(R)],
+      ['r', number(-R * random())],
+    ],
+    () => [
+      ['R', number(R)],
+      ['r', number(0)],
+    ],
+    () => [
+      ['R', number(R)],
+      ['r', number(1e-4 * R)],
+    ],
+    () => [
+      ['R', number(R)],
+      ['r', number(0.9e-4 * R)],
+    ],
+    () => [
+      ['R', number(R)],
+      ['r', number(1e-9 * R)],
+    ],
+    () => [
+      ['R', number(R)],
+      ['r', number(R * (1 - 1e-12))],
+    ],
+    () => [
+      ['R', text('-1')],
+      ['r', text('-2')],
+    ],
     () => {
       const point = plausiblePoint(random);
-      return [['eye', text(point)], ['target', text(point)]];
+      return [
+        ['eye', text(point)],
+        ['target', text(point)],
+      ];
     },
     () => [['eye', text('0,0,0')]],
-    () => [['eye', text('1,2,3')], ['target', text('1.0,2.0,3.0')]],
-    () => [['eye', text('0,0,0')], ['target', text('-0,0,0')]],
+    () => [
+      ['eye', text('1,2,3')],
+      ['target', text('1.0,2.0,3.0')],
+    ],
+    () => [
+      ['eye', text('0,0,0')],
+      ['target', text('-0,0,0')],
+    ],
   ];
   return pick(random, pairs)();
 }
@@ -166,14 +281,23 @@ export function wireText(value: WireValue): string {
   if ('text' in value) return value.text;
   if ('number' in value) return value.number;
   const shown: Record<OtherValue, string> = {
-    null: 'null', undefined: 'undefined', true: 'true', false: 'false', numberArray: '1,2,3', emptyArray: '',
-    object: '[object Object]', symbol: 'Symbol()', bigint: '10', function: '() => 1',
+    null: 'null',
+    undefined: 'undefined',
+    true: 'true',
+    false: 'false',
+    numberArray: '1,2,3',
+    emptyArray: '',
+    object: '[object Object]',
+    symbol: 'Symbol()',
+    bigint: '10',
+    function: '() => 1',
   };
   return shown[value.other];
 }
 
 /** Lone surrogates made U+FFFD, as a browser does with a URL (encodeURIComponent refuses them). */
-const wellFormed = (t: string): string => t.replace(/[\ud800-\udbff](?![\udc00-\udfff])|(?<![\ud800-\udbff])[\udc00-\udfff]/g, '\ufffd');
+const wellFormed = (t: string): string =>
+  t.replace(/[\ud800-\udbff](?![\udc00-\udfff])|(?<![\ud800-\udbff])[\udc00-\udfff]/g, '\ufffd');
 const encode = (t: string): string => encodeURIComponent(wellFormed(t));
 
 /**
@@ -186,12 +310,15 @@ export function hostileQuery(random: Random, options: { long?: boolean } = {}): 
   if (options.long) entries.push([pick(random, KNOWN_NAMES), text(longText(random))]);
   const pieces = entries.map(([name, value]) => {
     const raw = wireText(value);
-    return random() < 0.8 ? `${encode(name)}=${encode(raw)}` : `${encode(name)}=${wellFormed(raw).replace(/[&#]/g, encode)}`;
+    return random() < 0.8
+      ? `${encode(name)}=${encode(raw)}`
+      : `${encode(name)}=${wellFormed(raw).replace(/[&#]/g, encode)}`;
   });
   if (random() < 0.3 && entries.length > 0) {
     const [name] = pick(random, entries);
     pieces.push(`${encode(name)}=${encode(wireText(valueFor(random, name)))}`);
   }
-  for (let k = between(random, 0, 2); k > 0; k--) pieces.splice(between(random, 0, pieces.length), 0, pick(random, RAW_QUERY_PIECES));
+  for (let k = between(random, 0, 2); k > 0; k--)
+    pieces.splice(between(random, 0, pieces.length), 0, pick(random, RAW_QUERY_PIECES));
   return pieces.join('&');
 }

@@ -10,7 +10,11 @@ import { OUTPUT_DIR } from './golden';
 
 const DIR = resolve(OUTPUT_DIR, 'fixtures');
 
-export function pngBytes(width: number, height: number, colourAt: (x: number, y: number) => [number, number, number]): Buffer {
+export function pngBytes(
+  width: number,
+  height: number,
+  colourAt: (x: number, y: number) => [number, number, number],
+): Buffer {
   const png = new PNG({ width, height });
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
@@ -22,7 +26,8 @@ export function pngBytes(width: number, height: number, colourAt: (x: number, y:
 }
 
 /** Green and blue stripes: unmistakable on the torus. */
-export const stripes = (x: number, y: number): [number, number, number] => ((x >> 4) % 2 === 0 ? [20, 200, 60] : [30, 60, 220]);
+export const stripes = (x: number, y: number): [number, number, number] =>
+  (x >> 4) % 2 === 0 ? [20, 200, 60] : [30, 60, 220];
 
 const CRC_TABLE = Array.from({ length: 256 }, (_, n) => {
   let c = n;
@@ -85,12 +90,18 @@ export function imageFixtures() {
   const good = pngBytes(128, 64, stripes);
   return {
     good: write('stripes.png', good),
-    second: write('red.png', pngBytes(32, 32, () => [220, 30, 30])),
+    second: write(
+      'red.png',
+      pngBytes(32, 32, () => [220, 30, 30]),
+    ),
     truncated: write('truncated.png', good.subarray(0, Math.floor(good.length / 2))),
     empty: write('empty.png', Buffer.alloc(0)),
     text: write('notes.png', 'This is a text file, not a picture.\n'),
     tiff: write('scan.tiff', Buffer.concat([Buffer.from('II*\0'), Buffer.alloc(64, 7)])),
-    svg: write('script.svg', '<svg xmlns="http://www.w3.org/2000/svg" width="64" height="64"><script>window.__svgRan = 1</script><rect width="64" height="64" fill="red"/></svg>'),
+    svg: write(
+      'script.svg',
+      '<svg xmlns="http://www.w3.org/2000/svg" width="64" height="64"><script>window.__svgRan = 1</script><rect width="64" height="64" fill="red"/></svg>',
+    ),
     wide: write('wide.png', pngBytes(9000, 8, stripes)),
     smooth: write('smooth-waves.png', pngBytes(256, 256, smoothWaves)),
     corrupt: write('corrupt.png', Buffer.concat([good.subarray(0, 33), Buffer.alloc(good.length - 33, 0x5a)])),

@@ -60,7 +60,9 @@ export function assertNotBlank(image: Image, minColours = 2): void {
   }
   const colours = distinctColours(image);
   if (lit === 0 || colours < minColours) {
-    throw new Error(`The canvas is blank (${colours} colour(s), ${lit} non-black pixels): WebGPU probably failed silently.`);
+    throw new Error(
+      `The canvas is blank (${colours} colour(s), ${lit} non-black pixels): WebGPU probably failed silently.`,
+    );
   }
 }
 
@@ -74,14 +76,17 @@ export interface Comparison {
 
 export function compareImages(actual: Image, expected: Image, tolerance: number): Comparison {
   if (actual.width !== expected.width || actual.height !== expected.height) {
-    throw new Error(`Size ${actual.width}×${actual.height} differs from the expected ${expected.width}×${expected.height}`);
+    throw new Error(
+      `Size ${actual.width}×${actual.height} differs from the expected ${expected.width}×${expected.height}`,
+    );
   }
   const diff = new Uint8Array(actual.data.length);
   let differing = 0;
   let maxDelta = 0;
   for (let i = 0; i < actual.data.length; i += 4) {
     let delta = 0;
-    for (let k = 0; k < 3; k++) delta = Math.max(delta, Math.abs((actual.data[i + k] ?? 0) - (expected.data[i + k] ?? 0)));
+    for (let k = 0; k < 3; k++)
+      delta = Math.max(delta, Math.abs((actual.data[i + k] ?? 0) - (expected.data[i + k] ?? 0)));
     maxDelta = Math.max(maxDelta, delta);
     const off = delta > tolerance;
     if (off) differing++;

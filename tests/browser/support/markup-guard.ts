@@ -69,14 +69,20 @@ export function markupReport(page: Page, marker: string): Promise<MarkupReport> 
     for (const element of document.querySelectorAll('*')) {
       if (has(element.localName)) marked.push(`element <${element.localName}>`);
       for (const attribute of element.attributes) {
-        if (has(attribute.name) || has(attribute.value)) marked.push(`<${element.localName} ${attribute.name}="${attribute.value.slice(0, 60)}">`);
+        if (has(attribute.name) || has(attribute.value))
+          marked.push(`<${element.localName} ${attribute.name}="${attribute.value.slice(0, 60)}">`);
       }
     }
     const walker = document.createTreeWalker(document, NodeFilter.SHOW_TEXT | NodeFilter.SHOW_COMMENT);
     for (let node = walker.nextNode(); node; node = walker.nextNode()) {
-      if (has(node.nodeValue)) marked.push(`text in <${node.parentElement?.localName ?? '?'}>: ${(node.nodeValue ?? '').slice(0, 60)}`);
+      if (has(node.nodeValue))
+        marked.push(`text in <${node.parentElement?.localName ?? '?'}>: ${(node.nodeValue ?? '').slice(0, 60)}`);
     }
     const page = window as unknown as { markupWrites?: string[]; __hostileRan?: unknown };
-    return { writes: [...(page.markupWrites ?? ['the markup recorder is missing'])], marked, hostileRan: page.__hostileRan };
+    return {
+      writes: [...(page.markupWrites ?? ['the markup recorder is missing'])],
+      marked,
+      hostileRan: page.__hostileRan,
+    };
   }, marker);
 }

@@ -63,7 +63,12 @@ function bilinear(texture: Texture, u: number, v: number): Vec3 {
 }
 
 /** `toLight` is the unit light direction in the torus frame. */
-export function renderTexturedReference(scene: ReferenceScene, texture: Texture, toLight: Vec3, samples = 8): TexturedReference {
+export function renderTexturedReference(
+  scene: ReferenceScene,
+  texture: Texture,
+  toLight: Vec3,
+  samples = 8,
+): TexturedReference {
   const { width, height } = scene;
   const rho = scene.minorRadius / scene.majorRadius;
   const [repeatU, repeatV] = textureRepeat(scene.majorRadius, scene.minorRadius);
@@ -89,8 +94,8 @@ export function renderTexturedReference(scene: ReferenceScene, texture: Texture,
             const theta = Math.atan2(p[1], Math.hypot(p[0], p[2]) - 1);
             if (Math.abs(phi) < nearZero) signs.phi.add(Math.sign(phi) || 1);
             if (Math.abs(theta) < nearZero) signs.theta.add(Math.sign(theta) || 1);
-            const u = ((phi / (2 * Math.PI)) % 1 + 1) % 1;
-            const v = ((theta / (2 * Math.PI)) % 1 + 1) % 1;
+            const u = (((phi / (2 * Math.PI)) % 1) + 1) % 1;
+            const v = (((theta / (2 * Math.PI)) % 1) + 1) % 1;
             const albedo = bilinear(texture, u * repeatU, v * repeatV);
             const n = referenceNormal(p);
             const facing = dot(n, ray.dir) > 0 ? scale(n, -1) : n;

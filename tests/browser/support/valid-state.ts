@@ -15,7 +15,15 @@ export const CHOICE_NAMES: Readonly<Record<string, readonly string[]>> = {
 export const SWITCH_NAMES: readonly string[] = ['texture', 'aa', 'animate', 'stats', 'specular', 'shadows'];
 
 const NUMBER_NAMES = ['R', 'r', 'fov', 'tilt', 'spin', 'spinSpeed', 'tiltSpeed', 'lightSpeed', 'shininess'];
-const KNOWN = new Set([...NUMBER_NAMES, 'eye', 'target', 'light', 'size', ...Object.keys(CHOICE_NAMES), ...SWITCH_NAMES]);
+const KNOWN = new Set([
+  ...NUMBER_NAMES,
+  'eye',
+  'target',
+  'light',
+  'size',
+  ...Object.keys(CHOICE_NAMES),
+  ...SWITCH_NAMES,
+]);
 const MAX_COORDINATE = 1e6;
 const MAX_CANVAS_SIDE = 4096;
 
@@ -50,7 +58,10 @@ export function stateViolations(state: ReportedState): string[] {
   if (!(shininess >= 1 && shininess <= 1000)) say('shininess', 'is outside [1, 1000]');
   const eye = numbers(state.eye, 3);
   const target = numbers(state.target, 3);
-  for (const [name, point] of [['eye', eye], ['target', target]] as const) {
+  for (const [name, point] of [
+    ['eye', eye],
+    ['target', target],
+  ] as const) {
     if (!point) say(name, 'is not three finite numbers');
     else if (point.some((v) => Math.abs(v) > MAX_COORDINATE)) say(name, `has a coordinate beyond ±${MAX_COORDINATE}`);
   }
@@ -65,7 +76,8 @@ export function stateViolations(state: ReportedState): string[] {
   if (state.size !== undefined) {
     const match = /^(\d+)x(\d+)$/.exec(state.size);
     const sides = match ? [Number(match[1]), Number(match[2])] : [];
-    if (sides.length !== 2 || sides.some((side) => side < 1 || side > MAX_CANVAS_SIDE)) say('size', `is not WxH with 1 ≤ W, H ≤ ${MAX_CANVAS_SIDE}`);
+    if (sides.length !== 2 || sides.some((side) => side < 1 || side > MAX_CANVAS_SIDE))
+      say('size', `is not WxH with 1 ≤ W, H ≤ ${MAX_CANVAS_SIDE}`);
   }
   return found;
 }

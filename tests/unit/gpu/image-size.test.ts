@@ -14,7 +14,10 @@ describe('imageSizeFromHeader', () => {
   });
 
   it('reads a GIF', () => {
-    expect(imageSizeFromHeader(view([0x47, 0x49, 0x46, 0x38, 0x39, 0x61, 0x40, 0x01, 0xf0, 0x00]))).toEqual({ width: 320, height: 240 });
+    expect(imageSizeFromHeader(view([0x47, 0x49, 0x46, 0x38, 0x39, 0x61, 0x40, 0x01, 0xf0, 0x00]))).toEqual({
+      width: 320,
+      height: 240,
+    });
   });
 
   it('reads a BMP, top-down or bottom-up', () => {
@@ -26,16 +29,36 @@ describe('imageSizeFromHeader', () => {
   });
 
   it('reads a JPEG frame header after other segments', () => {
-    const bytes = [0xff, 0xd8, 0xff, 0xe0, 0x00, 0x04, 0x00, 0x00, 0xff, 0xc4, 0x00, 0x02, 0xff, 0xc0, 0x00, 0x11, 0x08, 0x3e, 0x80, 0x1f, 0x40, 0x03];
+    const bytes = [
+      0xff, 0xd8, 0xff, 0xe0, 0x00, 0x04, 0x00, 0x00, 0xff, 0xc4, 0x00, 0x02, 0xff, 0xc0, 0x00, 0x11, 0x08, 0x3e, 0x80,
+      0x1f, 0x40, 0x03,
+    ];
     expect(imageSizeFromHeader(view(bytes))).toEqual({ width: 8000, height: 16000 });
   });
 
   it('reads WebP: lossy, lossless and extended', () => {
-    const riff = (chunk: string, body: number[]) => [...'RIFF'].map((c) => c.charCodeAt(0)).concat([0, 0, 0, 0], [...`WEBP${chunk}`].map((c) => c.charCodeAt(0)), body);
+    const riff = (chunk: string, body: number[]) =>
+      [...'RIFF']
+        .map((c) => c.charCodeAt(0))
+        .concat(
+          [0, 0, 0, 0],
+          [...`WEBP${chunk}`].map((c) => c.charCodeAt(0)),
+          body,
+        );
     const vp8 = riff('VP8 ', [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0x20, 0x03, 0x58, 0x02]);
     expect(imageSizeFromHeader(view(vp8))).toEqual({ width: 800, height: 600 });
     const bits = (799 & 0x3fff) | ((599 & 0x3fff) << 14);
-    const vp8l = riff('VP8L', [0, 0, 0, 0, 0x2f, bits & 0xff, (bits >> 8) & 0xff, (bits >> 16) & 0xff, (bits >>> 24) & 0xff]);
+    const vp8l = riff('VP8L', [
+      0,
+      0,
+      0,
+      0,
+      0x2f,
+      bits & 0xff,
+      (bits >> 8) & 0xff,
+      (bits >> 16) & 0xff,
+      (bits >>> 24) & 0xff,
+    ]);
     expect(imageSizeFromHeader(view(vp8l))).toEqual({ width: 800, height: 600 });
     const vp8x = riff('VP8X', [0, 0, 0, 0, 0, 0, 0, 0, 0x7f, 0x3e, 0x00, 0x7f, 0x3e, 0x00]);
     expect(imageSizeFromHeader(view(vp8x))).toEqual({ width: 16000, height: 16000 });

@@ -13,7 +13,13 @@ import {
   describeCompilation,
 } from '../../../src/gpu/shader-source';
 
-const PROGRAMS = [RENDER_SHADER_PARTS, FLOOR_SHADER_PARTS, SOLVER_BENCH_SHADER_PARTS, MIPMAP_SHADER_PARTS, EDGE_SHADER_PARTS];
+const PROGRAMS = [
+  RENDER_SHADER_PARTS,
+  FLOOR_SHADER_PARTS,
+  SOLVER_BENCH_SHADER_PARTS,
+  MIPMAP_SHADER_PARTS,
+  EDGE_SHADER_PARTS,
+];
 
 describe('assembleShader', () => {
   const shader = assembleShader([
@@ -33,7 +39,14 @@ describe('assembleShader', () => {
   });
 
   it('reports compiler messages as file:line:column', () => {
-    const message = { lineNum: 4, linePos: 7, type: 'error', message: 'unresolved identifier', offset: 0, length: 1 } as GPUCompilationMessage;
+    const message = {
+      lineNum: 4,
+      linePos: 7,
+      type: 'error',
+      message: 'unresolved identifier',
+      offset: 0,
+      length: 1,
+    } as GPUCompilationMessage;
     expect(describeCompilation(shader, [message])).toEqual(['shaders/b.wgsl:2:7: error: unresolved identifier']);
   });
 

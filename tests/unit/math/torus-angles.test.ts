@@ -58,7 +58,11 @@ describe('torus angles', () => {
       const phi = uniform(random, -Math.PI, Math.PI);
       const theta = uniform(random, -Math.PI, Math.PI);
       const p = torusPoint(phi, theta, rho);
-      const exact: [number, number, number] = [Math.cos(theta) * Math.cos(phi), Math.sin(theta), Math.cos(theta) * Math.sin(phi)];
+      const exact: [number, number, number] = [
+        Math.cos(theta) * Math.cos(phi),
+        Math.sin(theta),
+        Math.cos(theta) * Math.sin(phi),
+      ];
       expect(angleDegrees(referenceNormal(p), exact)).toBeLessThan(1e-9);
       const p32 = p.map(Math.fround) as unknown as [number, number, number];
       expect(angleDegrees(torusNormal(p32, FLOAT32), exact)).toBeLessThan(0.01);
@@ -77,7 +81,11 @@ describe('torus uv derivatives', () => {
       const theta = onSeam && phi !== 0 ? 0 : uniform(random, -Math.PI, Math.PI);
       const p = torusPoint(phi, theta, rho);
       const step = 1e-6 * rho;
-      const direction: [number, number, number] = [uniform(random, -1, 1), uniform(random, -1, 1), uniform(random, -1, 1)];
+      const direction: [number, number, number] = [
+        uniform(random, -1, 1),
+        uniform(random, -1, 1),
+        uniform(random, -1, 1),
+      ];
       const dp = direction.map((c) => c * step) as unknown as [number, number, number];
       const plus = torusAngles([p[0] + dp[0], p[1] + dp[1], p[2] + dp[2]], FLOAT64);
       const minus = torusAngles([p[0] - dp[0], p[1] - dp[1], p[2] - dp[2]], FLOAT64);

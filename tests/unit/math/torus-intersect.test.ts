@@ -85,8 +85,11 @@ function traceReference(c: Case) {
   const at = (rho: number) => sphereTrace(c.eye, dir, rho).t;
   const t = at(c.rho);
   const variants = [at(c.rho * (1 - AMBIGUITY_RADIUS_CHANGE)), at(c.rho * (1 + AMBIGUITY_RADIUS_CHANGE))];
-  const ambiguous = variants.some((v) => (v === null) !== (t === null) || (v !== null && t !== null && Math.abs(v - t) > 0.01 * t));
-  const normal = t === null ? null : referenceNormal([c.eye[0] + t * dir[0], c.eye[1] + t * dir[1], c.eye[2] + t * dir[2]]);
+  const ambiguous = variants.some(
+    (v) => (v === null) !== (t === null) || (v !== null && t !== null && Math.abs(v - t) > 0.01 * t),
+  );
+  const normal =
+    t === null ? null : referenceNormal([c.eye[0] + t * dir[0], c.eye[1] + t * dir[1], c.eye[2] + t * dir[2]]);
   return { t, ambiguous, normal };
 }
 
@@ -107,7 +110,9 @@ function wrongRays(A: Arithmetic, seed: number, count: number) {
     totalIterations += twin.iterations;
     const label = `case ${k} (seed ${seed}): ${JSON.stringify(c)}`;
     if ((reference.t !== null) !== twin.found) {
-      wrong.push(`${label}: reference ${reference.t === null ? 'miss' : `hit at ${reference.t}`}, twin ${twin.found ? `hit at ${twin.distance}` : 'miss'}`);
+      wrong.push(
+        `${label}: reference ${reference.t === null ? 'miss' : `hit at ${reference.t}`}, twin ${twin.found ? `hit at ${twin.distance}` : 'miss'}`,
+      );
       continue;
     }
     if (reference.normal && twin.normal) {
@@ -116,7 +121,9 @@ function wrongRays(A: Arithmetic, seed: number, count: number) {
       if (angle > 2) wrong.push(`${label}: normal ${angle.toFixed(2)}° off`);
     }
   }
-  console.log(`${A.bits}-bit twin: ${decided} decided rays, ${hits} hits, ${wrong.length} wrong; Newton steps mean ${(totalIterations / decided).toFixed(2)}, max ${maxIterations}`);
+  console.log(
+    `${A.bits}-bit twin: ${decided} decided rays, ${hits} hits, ${wrong.length} wrong; Newton steps mean ${(totalIterations / decided).toFixed(2)}, max ${maxIterations}`,
+  );
   return { wrong, hits, decided, maxIterations };
 }
 
@@ -143,9 +150,21 @@ describe('intersectTorus named cases', () => {
     { name: 'from inside the tube, upwards', start: [1, 0, 0], dir: [0, 1, 0], rho, t: 0.25 },
     { name: 'down the axis: through the hole', start: [0, 50, 0], dir: [0, -1, 0], rho, t: null },
     { name: 'down onto the top of the tube', start: [-1, 50, 0], dir: [0, -1, 0], rho, t: 50 - 0.25 },
-    { name: 'level, 1 % below the top of the tube', start: [-5, 0.99 * rho, 0], dir: [1, 0, 0], rho, t: 5 - 1 - rho * Math.sqrt(1 - 0.99 ** 2) },
+    {
+      name: 'level, 1 % below the top of the tube',
+      start: [-5, 0.99 * rho, 0],
+      dir: [1, 0, 0],
+      rho,
+      t: 5 - 1 - rho * Math.sqrt(1 - 0.99 ** 2),
+    },
     { name: 'level, 1 % above the top of the tube', start: [-5, 1.01 * rho, 0], dir: [1, 0, 0], rho, t: null },
-    { name: 'thin tube from 2000 radii', start: [0, 0, 2000], dir: normalize([1 - 2000 * 0, 0.001, -2000]), rho: 0.002, t: null },
+    {
+      name: 'thin tube from 2000 radii',
+      start: [0, 0, 2000],
+      dir: normalize([1 - 2000 * 0, 0.001, -2000]),
+      rho: 0.002,
+      t: null,
+    },
   ];
   for (const c of cases) {
     it(c.name, () => {
@@ -155,9 +174,15 @@ describe('intersectTorus named cases', () => {
         const expected = c.t ?? sphereTrace(c.start, c.dir, c.rho).t;
         expect(hit.found, `${A.bits}-bit`).toBe(expected !== null);
         if (expected !== null) {
-          expect(Math.abs(hit.t - ray.tMin - expected), `${A.bits}-bit distance`).toBeLessThan(A.bits === 32 ? 1e-4 * c.start.reduce((s, v) => s + Math.abs(v), 1) : 1e-7);
+          expect(Math.abs(hit.t - ray.tMin - expected), `${A.bits}-bit distance`).toBeLessThan(
+            A.bits === 32 ? 1e-4 * c.start.reduce((s, v) => s + Math.abs(v), 1) : 1e-7,
+          );
           const normal = torusNormal(hitPoint(ray, hit.t, A), A);
-          const p: Vec3 = [c.start[0] + expected * c.dir[0], c.start[1] + expected * c.dir[1], c.start[2] + expected * c.dir[2]];
+          const p: Vec3 = [
+            c.start[0] + expected * c.dir[0],
+            c.start[1] + expected * c.dir[1],
+            c.start[2] + expected * c.dir[2],
+          ];
           expect(angleDegrees(normal, referenceNormal(p))).toBeLessThan(A.bits === 32 ? 0.05 : 1e-6);
         }
       }

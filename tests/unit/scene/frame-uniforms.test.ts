@@ -33,7 +33,14 @@ describe('Frame uniform layout', () => {
           case 'vec3f':
             return [name, [base + 1, base + 2, base + 3]];
           default:
-            return [name, [[1, 2, 3], [4, 5, 6], [7, 8, 9]]];
+            return [
+              name,
+              [
+                [1, 2, 3],
+                [4, 5, 6],
+                [7, 8, 9],
+              ],
+            ];
         }
       }),
     ) as unknown as FrameValues;
@@ -42,7 +49,9 @@ describe('Frame uniform layout', () => {
     const floats = new Float32Array(buffer);
     expect(floats[FRAME_FIELDS.shininess.offset / 4]).toBe(values.shininess);
     expect(floats[FRAME_FIELDS.minorRadius.offset / 4]).toBe(values.minorRadius);
-    expect(Array.from(floats.subarray(FRAME_FIELDS.cameraUp.offset / 4, FRAME_FIELDS.cameraUp.offset / 4 + 3))).toEqual([...values.cameraUp]);
+    expect(Array.from(floats.subarray(FRAME_FIELDS.cameraUp.offset / 4, FRAME_FIELDS.cameraUp.offset / 4 + 3))).toEqual(
+      [...values.cameraUp],
+    );
     const m = FRAME_FIELDS.worldFromObject.offset / 4;
     expect(Array.from(floats.subarray(m, m + 12))).toEqual([1, 4, 7, 0, 2, 5, 8, 0, 3, 6, 9, 0]);
   });
@@ -56,7 +65,15 @@ describe('enumerations shared with WGSL', () => {
 
   it('sets exactly the override constants that the render shader declares', () => {
     const declared = [...`${render}\n${intersect}`.matchAll(/^override\s+(\w+)\s*:/gm)].map((m) => m[1]).sort();
-    const variant = { solver: 'robust', view: 'shaded', textured: true, specular: true, shadows: true, aa: true, factoredField: false } as const;
+    const variant = {
+      solver: 'robust',
+      view: 'shaded',
+      textured: true,
+      specular: true,
+      shadows: true,
+      aa: true,
+      factoredField: false,
+    } as const;
     expect(Object.keys(overrideConstants(variant)).sort()).toEqual(declared);
   });
 });

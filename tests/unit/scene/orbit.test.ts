@@ -11,7 +11,11 @@ describe('orbit camera', () => {
     const random = seededRandom(21);
     for (let k = 0; k < 1000; k++) {
       const target: Vec3 = [uniform(random, -5, 5), uniform(random, -5, 5), uniform(random, -5, 5)];
-      const pose = { distance: uniform(random, 0.1, 100), azimuth: uniform(random, -179, 179), elevation: uniform(random, -88, 88) };
+      const pose = {
+        distance: uniform(random, 0.1, 100),
+        azimuth: uniform(random, -179, 179),
+        elevation: uniform(random, -88, 88),
+      };
       const back = orbitPose(eyeFromPose(target, pose), target);
       expect(back.distance).toBeCloseTo(pose.distance, 9);
       expect(back.azimuth).toBeCloseTo(pose.azimuth, 7);

@@ -9,7 +9,11 @@ import { logUniform, seededRandom, uniform, type Random } from '../../support/ra
 function randomState(random: Random): SceneState {
   const pick = <T>(list: readonly T[]): T => list[Math.floor(random() * list.length)] as T;
   const R = logUniform(random, 1e-4, 1e4);
-  const point = (): [number, number, number] => [uniform(random, -1e6, 1e6), uniform(random, -100, 100), uniform(random, -1, 1)];
+  const point = (): [number, number, number] => [
+    uniform(random, -1e6, 1e6),
+    uniform(random, -100, 100),
+    uniform(random, -1, 1),
+  ];
   return {
     ...DEFAULT_STATE,
     majorRadius: R,
