@@ -22,7 +22,7 @@ export async function requestGpu(): Promise<GpuContext> {
   if (!gpu) {
     throw new GpuUnavailableError(`This browser does not offer WebGPU (navigator.gpu is missing). ${BROWSERS}`);
   }
-  let adapter: GPUAdapter | null = null;
+  let adapter: GPUAdapter | null;
   try {
     adapter = await gpu.requestAdapter();
   } catch (error) {

@@ -84,7 +84,7 @@ export class SolverBench {
       }),
     ];
     const encoder = this.device.createCommandEncoder({ label: 'SolverBench.encoder' });
-    const timestampWrites = this.timer?.passTimestamps() as GPUComputePassTimestampWrites | undefined;
+    const timestampWrites = this.timer?.passTimestamps();
     const pass = encoder.beginComputePass({
       label: 'SolverBench.pass',
       ...(timestampWrites ? { timestampWrites } : {}),

@@ -4,12 +4,12 @@
 
 export interface Arithmetic {
   readonly bits: 32 | 64;
-  round(x: number): number;
-  add(a: number, b: number): number;
-  sub(a: number, b: number): number;
-  mul(a: number, b: number): number;
-  div(a: number, b: number): number;
-  sqrt(a: number): number;
+  readonly round: (x: number) => number;
+  readonly add: (a: number, b: number) => number;
+  readonly sub: (a: number, b: number) => number;
+  readonly mul: (a: number, b: number) => number;
+  readonly div: (a: number, b: number) => number;
+  readonly sqrt: (a: number) => number;
 }
 
 function arithmetic(bits: 32 | 64, round: (x: number) => number): Arithmetic {

@@ -51,10 +51,10 @@ export function bindControls(app: ControlledApp, elements: ControlElements, repo
     texture.setAttribute('aria-pressed', String(state.texture));
     pause.textContent = state.animate ? 'Pause' : 'Play';
   };
-  pattern.addEventListener('change', () => app.set({ pattern: pattern.value }).catch(report));
-  texture.addEventListener('click', () => toggleTexture(app).catch(report));
-  pause.addEventListener('click', () => togglePlaying(app).catch(report));
-  reset.addEventListener('click', () => app.resetView().catch(report));
+  pattern.addEventListener('change', () => void app.set({ pattern: pattern.value }).catch(report));
+  texture.addEventListener('click', () => void toggleTexture(app).catch(report));
+  pause.addEventListener('click', () => void togglePlaying(app).catch(report));
+  reset.addEventListener('click', () => void app.resetView().catch(report));
   app.subscribe(reflect);
   reflect(app.getState());
 }

@@ -49,7 +49,7 @@ export function bindExport(
   report: (error: unknown) => void,
 ): void {
   const { size, save, progress, status } = elements;
-  save.addEventListener('click', async () => {
+  const saveNow = async (): Promise<void> => {
     const [width, height] = size.value === 'canvas' ? [canvas.width, canvas.height] : size.value.split('x').map(Number);
     if (!width || !height) return;
     save.disabled = true;
@@ -77,5 +77,6 @@ export function bindExport(
       progress.hidden = true;
       save.disabled = false;
     }
-  });
+  };
+  save.addEventListener('click', () => void saveNow());
 }

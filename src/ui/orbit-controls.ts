@@ -75,5 +75,5 @@ export function bindOrbitControls(canvas: HTMLCanvasElement, app: CameraApp, rep
     },
     { passive: false },
   );
-  canvas.addEventListener('dblclick', () => app.resetView().catch(report));
+  canvas.addEventListener('dblclick', () => void app.resetView().catch(report));
 }

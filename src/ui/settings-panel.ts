@@ -36,16 +36,16 @@ const format = (setting: RangeSetting, value: number) => `${value.toFixed(settin
 
 type Reflect = (state: SceneState) => void;
 
-/** A row holding `control` and its label, the label first unless `labelAfter` (a switch). */
-function labelledRow(setting: Setting, control: HTMLElement, labelAfter = false): HTMLElement {
+/** A row holding `input` and its label, the label first unless `labelAfter` (a switch). */
+function labelledRow(setting: Setting, input: HTMLElement, labelAfter = false): HTMLElement {
   const row = document.createElement('div');
   row.className = labelAfter ? 'setting switch' : 'setting';
-  control.id = `setting-${setting.id}`;
+  input.id = `setting-${setting.id}`;
   const label = document.createElement('label');
-  label.htmlFor = control.id;
+  label.htmlFor = input.id;
   label.textContent = setting.label;
-  if (labelAfter) row.append(control, label);
-  else row.append(label, control);
+  if (labelAfter) row.append(input, label);
+  else row.append(label, input);
   return row;
 }
 

@@ -32,7 +32,7 @@ export function bindCopyLink(
   status: HTMLElement,
   app: LinkedApp,
 ): void {
-  button.addEventListener('click', async () => {
+  const copy = async (): Promise<void> => {
     const link = currentLink(app);
     history.replaceState(history.state, '', link);
     try {
@@ -45,5 +45,6 @@ export function bindCopyLink(
       field.select();
       status.textContent = 'Copy the link from the field (the clipboard was not available).';
     }
-  });
+  };
+  button.addEventListener('click', () => void copy());
 }

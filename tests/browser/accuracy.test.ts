@@ -7,7 +7,7 @@
 import { readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { renderReference } from '../../src/math/reference-tracer';
+import { renderReference } from '../oracles/reference-tracer';
 import { scoreNormals, wrong, type Score } from './support/accuracy';
 import { BrowserSession, type AppPage } from './support/browser-session';
 import { OUTPUT_DIR, ROOT_DIR, UPDATING, saveScreenshot } from './support/golden';

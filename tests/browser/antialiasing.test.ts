@@ -3,7 +3,7 @@
 // and 1) must drop at least 4× with aa=1, and no pixel may be off by more than 1/4.
 
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { ReferenceScene } from '../../src/math/reference-tracer';
+import type { ReferenceScene } from '../oracles/reference-tracer';
 import { BrowserSession, type AppPage } from './support/browser-session';
 import { saveScreenshot } from './support/golden';
 import { readCanvas } from './support/images';

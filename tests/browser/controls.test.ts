@@ -42,9 +42,7 @@ const focused = (page: Page) => page.evaluate(() => document.activeElement?.id ?
 
 describe('pattern menu', () => {
   it('lists the three built-in patterns', async () => {
-    const options = await app.page.$$eval('#pattern option', (list) =>
-      list.map((o) => [(o as HTMLOptionElement).value, o.textContent]),
-    );
+    const options = await app.page.$$eval('#pattern option', (list) => list.map((o) => [o.value, o.textContent]));
     expect(options).toEqual([
       ['checkered', 'Checkered'],
       ['geometric', 'Geometric'],

@@ -49,9 +49,9 @@ describe('with WebGPU', () => {
       expectedConsole: [/Failed to load resource: net::ERR_FAILED .*checkered/],
       beforeNavigation: async (page) => {
         await page.setRequestInterception(true);
-        page.on('request', (request) =>
-          /checkered[^/]*\.png/.test(request.url()) ? request.abort() : request.continue(),
-        );
+        page.on('request', (request) => {
+          void (/checkered[^/]*\.png/.test(request.url()) ? request.abort() : request.continue());
+        });
       },
     });
     const notice = await app.page.$eval('#notices', (el) => el.textContent ?? '');
@@ -76,8 +76,9 @@ describe('with WebGPU', () => {
   it('ignores a bad URL value with a console warning and uses the default', async () => {
     const warnings: string[] = [];
     const app = await session.open('size=64x64&animate=0&fov=wide&R=-2&view=xray', {
-      beforeNavigation: async (page) => {
+      beforeNavigation: (page) => {
         page.on('console', (m) => m.type() === 'warn' && warnings.push(m.text()));
+        return Promise.resolve();
       },
     });
     const state = await app.page.evaluate(() => window.torusApp.state());

@@ -26,6 +26,7 @@ async function instrument(page: Page): Promise<void> {
   await page.evaluateOnNewDocument((creators: string[]) => {
     const counts: Record<string, number> = { submit: 0 };
     (window as unknown as { gpuCounts: Record<string, number> }).gpuCounts = counts;
+    // eslint-disable-next-line @typescript-eslint/unbound-method -- the wrapper calls it with its own `this`
     const submit = GPUQueue.prototype.submit;
     GPUQueue.prototype.submit = function (this: GPUQueue, buffers: Iterable<GPUCommandBuffer>) {
       counts.submit = (counts.submit ?? 0) + 1;

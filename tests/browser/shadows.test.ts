@@ -5,7 +5,7 @@
 
 import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { Lighting, renderReference, renderReferenceShadows } from '../../src/math/reference-tracer';
+import { Lighting, renderReference, renderReferenceShadows } from '../oracles/reference-tracer';
 import { apply, transpose, worldFromObject } from '../../src/math/rotation';
 import { fromAzimuthElevation, type Vec3 } from '../../src/math/vec3';
 import { BrowserSession, type AppPage } from './support/browser-session';

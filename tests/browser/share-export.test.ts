@@ -25,7 +25,7 @@ beforeAll(async () => {
 });
 afterAll(async () => session?.close());
 
-const settle = (page: Page, ms = 350) => new Promise((r) => setTimeout(r, ms));
+const settle = (_page: Page, ms = 350) => new Promise((r) => setTimeout(r, ms));
 
 async function waitForFile(name: string): Promise<string> {
   const path = resolve(downloads, name);
@@ -112,9 +112,7 @@ describe('Save PNG', () => {
   });
 
   it('offers only sizes within the device limit', async () => {
-    const sizes = await app.page.$$eval('#export-size option', (list) =>
-      list.map((o) => (o as HTMLOptionElement).value),
-    );
+    const sizes = await app.page.$$eval('#export-size option', (list) => list.map((o) => o.value));
     expect(sizes).toEqual(['canvas', '1920x1080', '2560x1440', '3840x2160', '7680x4320']);
     expect(app.problems).toEqual([]);
   });

@@ -22,7 +22,7 @@ async function countGpuObjects(page: Page): Promise<void> {
     const device = GPUDevice.prototype as unknown as Record<string, unknown>;
     for (const name of Object.getOwnPropertyNames(GPUDevice.prototype)) {
       // Read descriptors, not properties: the prototype's getters throw without a device.
-      const original = Object.getOwnPropertyDescriptor(GPUDevice.prototype, name)?.value;
+      const original: unknown = Object.getOwnPropertyDescriptor(GPUDevice.prototype, name)?.value;
       if (!name.startsWith('create') || typeof original !== 'function') continue;
       device[name] = function (this: GPUDevice, ...args: unknown[]) {
         bump(name);
@@ -34,6 +34,7 @@ async function countGpuObjects(page: Page): Promise<void> {
       ['texture', GPUTexture.prototype],
       ['querySet', GPUQuerySet.prototype],
     ] as const) {
+      // eslint-disable-next-line @typescript-eslint/unbound-method -- the wrapper calls it with its own `this`
       const destroy = proto.destroy;
       (proto as { destroy: () => void }).destroy = function (this: unknown) {
         bump(`destroy:${type}`);

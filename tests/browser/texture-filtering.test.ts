@@ -7,7 +7,7 @@
 import { resolve } from 'node:path';
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { ReferenceScene } from '../../src/math/reference-tracer';
+import type { ReferenceScene } from '../oracles/reference-tracer';
 import { fromAzimuthElevation, type Vec3 } from '../../src/math/vec3';
 import { FILTERS, type Filter } from '../../src/scene/state';
 import { BrowserSession, type AppPage } from './support/browser-session';

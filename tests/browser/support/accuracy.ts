@@ -1,7 +1,7 @@
 // Scores a `normal`-view picture against the float64 reference: false hits, false misses and
 // normals more than 2° off, leaving out only the reference's ambiguous pixels.
 
-import type { ReferenceImage } from '../../../src/math/reference-tracer';
+import type { ReferenceImage } from '../../oracles/reference-tracer';
 import { angleDegrees, type Vec3 } from '../../../src/math/vec3';
 import type { Image } from './images';
 

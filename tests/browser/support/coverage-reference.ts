@@ -3,7 +3,7 @@
 // eight neighbouring centres all agree are taken as wholly in or out (no tube in these scenes is
 // thinner than a pixel); the others are supersampled.
 
-import { referenceCamera, sphereTrace, type ReferenceScene } from '../../../src/math/reference-tracer';
+import { referenceCamera, sphereTrace, type ReferenceScene } from '../../oracles/reference-tracer';
 
 export function renderCoverageReference(scene: ReferenceScene, samples = 16): Float64Array {
   const { width, height } = scene;

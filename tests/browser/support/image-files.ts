@@ -26,7 +26,7 @@ export function pngBytes(
 }
 
 /** Green and blue stripes: unmistakable on the torus. */
-export const stripes = (x: number, y: number): [number, number, number] =>
+export const stripes = (x: number, _y: number): [number, number, number] =>
   (x >> 4) % 2 === 0 ? [20, 200, 60] : [30, 60, 220];
 
 const CRC_TABLE = Array.from({ length: 256 }, (_, n) => {

@@ -29,6 +29,7 @@ export async function guardMarkup(page: Page): Promise<void> {
     ];
     for (const [proto, property] of setters) {
       const descriptor = Object.getOwnPropertyDescriptor(proto, property);
+      // eslint-disable-next-line @typescript-eslint/unbound-method -- the wrapper calls it with its own `this`
       const set = descriptor?.set;
       if (!descriptor || !set) continue;
       Object.defineProperty(proto, property, {
@@ -78,11 +79,11 @@ export function markupReport(page: Page, marker: string): Promise<MarkupReport> 
       if (has(node.nodeValue))
         marked.push(`text in <${node.parentElement?.localName ?? '?'}>: ${(node.nodeValue ?? '').slice(0, 60)}`);
     }
-    const page = window as unknown as { markupWrites?: string[]; __hostileRan?: unknown };
+    const recorded = window as unknown as { markupWrites?: string[]; __hostileRan?: unknown };
     return {
-      writes: [...(page.markupWrites ?? ['the markup recorder is missing'])],
+      writes: [...(recorded.markupWrites ?? ['the markup recorder is missing'])],
       marked,
-      hostileRan: page.__hostileRan,
+      hostileRan: recorded.__hostileRan,
     };
   }, marker);
 }

@@ -2,7 +2,7 @@
 // the frame), r/R 0.002 to 0.95, edge-on, down the axis, inside the hole and the tube, grazing
 // the top of the tube, world scales 1e-3 to 1e3, tilted and spun, square and non-square canvases.
 
-import type { ReferenceScene } from '../../../src/math/reference-tracer';
+import type { ReferenceScene } from '../../oracles/reference-tracer';
 import { fromAzimuthElevation, scale, type Vec3 } from '../../../src/math/vec3';
 
 export interface StressScene extends ReferenceScene {

@@ -6,7 +6,7 @@
 
 import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
-import { referenceCamera, referenceNormal, sphereTrace, type ReferenceScene } from '../../../src/math/reference-tracer';
+import { referenceCamera, referenceNormal, sphereTrace, type ReferenceScene } from '../../oracles/reference-tracer';
 import { add, dot, scale, type Vec3 } from '../../../src/math/vec3';
 import { encodeSrgb } from '../../../src/scene/colour';
 import { AMBIENT, BACKGROUND, textureRepeat } from '../../../src/scene/look';

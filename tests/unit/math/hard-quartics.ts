@@ -17,8 +17,8 @@ type Root = number | readonly [number, number];
 function fromRoots(id: number, roots: readonly Root[]): HardQuartic {
   let poly = [1];
   const times = (factor: number[]) => {
-    const out = new Array(poly.length + factor.length - 1).fill(0);
-    poly.forEach((p, i) => factor.forEach((f, j) => (out[i + j] += p * f)));
+    const out = new Array<number>(poly.length + factor.length - 1).fill(0);
+    poly.forEach((p, i) => factor.forEach((f, j) => (out[i + j] = (out[i + j] ?? 0) + p * f)));
     poly = out;
   };
   const real: number[] = [];
@@ -79,12 +79,15 @@ export const HARD_QUARTICS: readonly HardQuartic[] = [
   fromRoots(20, [1e14, 1e7, 1e7, 1]),
   fromRoots(21, [1e15, 1e7, 1e7, 1]),
   fromRoots(22, [1e154, 1e152, 10, 1]),
+  // eslint-disable-next-line no-loss-of-precision -- the published digits; their nearest doubles are meant
   { id: 23, coefficients: [1, 1, 3 / 8, 0.001], realRoots: [-0.49731414806004851, -0.0026858519399514895] },
   fromRoots(24, [-1e30, 1e-30, 1, 1e30]),
   {
     id: 25,
     coefficients: [2.2459773428819827, -14.480985471938862, -17.678187643398402, 1],
+    // eslint-disable-next-line no-loss-of-precision -- the published digits; their nearest doubles are meant
     realRoots: [-4.5606920701105187, -1.1771714324731462, 0.054182761032154752, 3.4377033986695275],
   },
+  // eslint-disable-next-line no-loss-of-precision -- the published digits; their nearest doubles are meant
   { id: 26, coefficients: [0, -11, 0, -46], realRoots: [-3.7725488198678742, 3.7725488198678742] },
 ];

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { FLOAT32, FLOAT64 } from '../../../src/math/arithmetic';
 import { torusAngles, torusPoint, torusUv, torusUvChange } from '../../../src/math/torus-angles';
-import { referenceNormal } from '../../../src/math/reference-tracer';
+import { referenceNormal } from '../../oracles/reference-tracer';
 import { torusNormal } from '../../../src/math/torus-intersect';
 import { angleDegrees } from '../../../src/math/vec3';
 import { logUniform, seededRandom, uniform } from '../../support/random';

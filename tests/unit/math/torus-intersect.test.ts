@@ -4,7 +4,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { FLOAT32, FLOAT64, type Arithmetic } from '../../../src/math/arithmetic';
-import { referenceNormal, sphereTrace, AMBIGUITY_RADIUS_CHANGE } from '../../../src/math/reference-tracer';
+import { referenceNormal, sphereTrace, AMBIGUITY_RADIUS_CHANGE } from '../../oracles/reference-tracer';
 import { hitPoint, intersectTorus, primaryRay, rayFromPoint, torusNormal } from '../../../src/math/torus-intersect';
 import { angleDegrees, normalize, sub, type Vec3 } from '../../../src/math/vec3';
 import { cameraBasis, primaryRayDir, traceFrame } from '../../../src/scene/camera';

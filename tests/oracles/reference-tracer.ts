@@ -4,9 +4,9 @@
 // crosses the surface. A pixel is ambiguous when, with r scaled by 1 ± 0.001, its hit/miss flips
 // or its first-hit distance jumps by more than 1 %: a ray grazing a tube that float32 cannot decide.
 
-import { cameraBasis, primaryRayDir } from '../scene/camera';
-import { apply, transpose, worldFromObject } from './rotation';
-import { add, dot, normalize, scale, type Vec3 } from './vec3';
+import { cameraBasis, primaryRayDir } from '../../src/scene/camera';
+import { apply, transpose, worldFromObject } from '../../src/math/rotation';
+import { add, dot, normalize, scale, type Vec3 } from '../../src/math/vec3';
 
 export interface ReferenceScene {
   readonly majorRadius: number;
