@@ -1,17 +1,26 @@
-// Self-shadowing: a ray from the hit point towards the light, traced with the same robust
-// intersection. It starts 1e-3·rho off the surface along the normal the eye sees (far above the
-// float32 error of the hit point, about 1e-7 in R = 1 units), so the surface it leaves cannot
-// shadow itself by rounding (no acne), while any other part of the torus can.
+// Self-shadowing: does the ray from a surface point towards the light meet the torus again? A
+// shadow needs any hit, not the nearest, and the ray starts on the surface, so t = 0 is a root of
+// F along it: F(p + t·l) = t·G(t) with a cubic G, and the light is blocked exactly when G ≤ 0
+// somewhere on t > 0. That is decided in closed form, with no search and no offset from the
+// surface (so no acne): G(0) ≤ 0, or G's local minimum lies at t > 0 and is ≤ 0.
 
-const SHADOW_OFFSET: f32 = 1e-3;
-
-// 1 when the light reaches `hitPos` (torus frame), 0 when the torus is in the way or the surface
-// faces away from the light.
+// 1 when the light reaches `hitPos` (torus frame, on the surface), 0 when the torus is in the way
+// or the surface faces away from the light. `normal` is the unit normal on the side the eye sees,
+// `toLight` is unit.
+//   F(p + t·l) = t⁴ + 4u·t³ + (4u² + 2k - 4α)·t² + (4uk - 8β)·t + F(p),  F(p) = 0,
+//   u = p·l, k = |p|² + 1 - rho², α = |l.xz|², β = p.xz·l.xz.
+// G(0) = ∇F·l is 8·s·rho·(n·l) for the outward normal n: negative when the eye is inside the tube
+// and its side faces the light, which the torus then always blocks.
 fn lightReaches(hitPos: vec3f, normal: vec3f, toLight: vec3f, rho: f32) -> f32 {
-  if (dot(normal, toLight) <= 0.0) {
-    return 0.0;
-  }
-  let start = hitPos + normal * (SHADOW_OFFSET * rho);
-  let blocked = intersectTorus(rayFromPoint(start, toLight), rho);
-  return select(1.0, 0.0, blocked.found);
+  let u = dot(hitPos, toLight);
+  let k = dot(hitPos, hitPos) + 1.0 - rho * rho;
+  let g2 = 4.0 * u;
+  let g1 = 4.0 * u * u + 2.0 * k - 4.0 * dot(toLight.xz, toLight.xz);
+  let g0 = 4.0 * u * k - 8.0 * dot(hitPos.xz, toLight.xz);
+  // G'(t) = 3t² + 2·g2·t + g1: its larger root is G's local minimum, where one exists.
+  let spread = g2 * g2 - 3.0 * g1;
+  let turn = (sqrt(max(spread, 0.0)) - g2) * (1.0 / 3.0);
+  let least = ((turn + g2) * turn + g1) * turn + g0;
+  let blocked = g0 <= 0.0 || (spread > 0.0 && turn > 0.0 && least <= 0.0);
+  return select(1.0, 0.0, blocked || dot(normal, toLight) <= 0.0);
 }
