@@ -1,10 +1,11 @@
-// npm run bench [-- --quick]: frame cost of the ray tracer in headless Chromium (WebGPU on
-// SwiftShader) against the production build. Per scene and size, GPU time per frame from
-// timestamp queries (wall time where the adapter has none), median of repeated frames after
-// warm-up, measured interleaved with a constant-colour full-screen pass (the floor) and the
-// classic closed-form solver (the baseline). Then the solver alone in a compute pass, the time
-// from navigation to the first frame, and the gzipped size of the production JS. Prints tables
-// and writes tests/output/bench.json.
+// npm run bench [-- --quick]: what the ray tracer costs in headless Chromium (WebGPU on
+// SwiftShader), against the production build. Every frame figure is GPU time from timestamp
+// queries (start of a frame's first pass to the end of its last), the median of interleaved
+// rounds in one page, printed beside the peer: a plain page's classic closed-form solve and
+// Lambert light over the whole canvas (torusApp.debug.peerFrame()), what most WebGPU and WebGL
+// tori do. Then what anti-aliasing and shadows cost, the solver alone against the classic solver
+// in compute passes, the animation loop's frame rate in a 1280×800 window, the time from
+// navigation to the first frame in fresh browsers, and the gzipped JS. Writes tests/output/bench.json.
 
 import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -13,18 +14,20 @@ import { BrowserSession } from '../tests/browser/support/browser-session';
 import { DIST } from '../tests/browser/support/static-server';
 
 const quick = process.argv.includes('--quick');
-const ROUNDS = quick ? 5 : 21;
-const WARM_UP = quick ? 2 : 5;
+const ROUNDS = quick ? 5 : 15;
+const WARM_UP = 2;
 const SIZES = quick ? [512] : [512, 1024];
 const SOLVER_RAYS: readonly [number, number] = quick ? [1024, 1024] : [2048, 2048];
+const ANIMATION_SECONDS = quick ? 3 : 5;
 
-/** The app's own first view (frozen at time 0), and three views that stress it differently. */
-const SCENES: { name: string; what: string; query: string }[] = [
-  { name: 'default', what: "the app's first view", query: '' },
-  { name: 'close-up', what: 'the torus fills the screen', query: 'eye=0.3,0.55,1.2&target=0.3,0.2,0' },
-  { name: 'far', what: '2000 radii away, narrow fov', query: 'eye=0,1000,1732&fov=0.08' },
-  { name: 'small', what: 'the torus covers a small part', query: 'eye=0,9,16' },
+/** The app's own first view (frozen at time 0), the torus filling the screen, and a far view. */
+const SCENES: { name: string; query: string }[] = [
+  { name: 'default', query: '' },
+  { name: 'close-up', query: 'eye=0.3,0.55,1.2&target=0.3,0.2,0' },
+  { name: 'far', query: 'eye=0,1000,1732&fov=0.08' },
 ];
+const SEED_FEATURES = { aa: '0', shadows: '0', specular: '0' };
+const DEFAULTS = { aa: '1', shadows: '1', specular: '1' };
 
 const median = (values: number[]): number => {
   const sorted = [...values].sort((a, b) => a - b);
@@ -34,105 +37,50 @@ const median = (values: number[]): number => {
 interface FrameRow {
   size: number;
   scene: string;
-  floorMs: number;
-  oursMs: number;
-  classicMs: number;
-  oursOverFloor: number;
-  oursOverClassic: number;
+  peerMs: number;
+  seedMs: number;
+  defaultsMs: number;
+  noAaMs: number;
+  noShadowsMs: number;
 }
 
+/** Peer, the seed's features, the defaults and the defaults without AA or shadows, interleaved. */
 async function measureFrames(session: BrowserSession, size: number, scene: (typeof SCENES)[number]): Promise<FrameRow> {
   const app = await session.open(`size=${size}x${size}&animate=0&stats=0${scene.query ? `&${scene.query}` : ''}`);
+  const settings = [SEED_FEATURES, DEFAULTS, { ...DEFAULTS, aa: '0' }, { ...DEFAULTS, shadows: '0' }];
   const times = await app.page.evaluate(
-    async (rounds, warmUp) => {
+    async (rounds, warmUp, variants) => {
       // No named helpers in here: the script runner would wrap them in a helper the page lacks.
       const t = window.torusApp;
-      const floor: number[] = [];
-      const ours: number[] = [];
-      const classic: number[] = [];
+      const peer: number[] = [];
+      const frames: number[][] = variants.map(() => []);
       for (let k = 0; k < warmUp + rounds; k++) {
-        const f = await t.debug.floorFrame();
-        await t.set({ solver: 'robust' });
-        const o = await t.frame();
-        await t.set({ solver: 'classic' });
-        const c = await t.frame();
-        if (k >= warmUp) {
-          floor.push(f);
-          ours.push(o);
-          classic.push(c);
+        const p = await t.debug.peerFrame();
+        if (k >= warmUp) peer.push(p);
+        for (let i = 0; i < variants.length; i++) {
+          await t.set(variants[i] ?? {});
+          const ms = await t.frame();
+          if (k >= warmUp) frames[i]?.push(ms);
         }
       }
-      return { floor, ours, classic };
+      return { peer, frames };
     },
     ROUNDS,
     WARM_UP,
+    settings,
   );
   if (app.problems.length > 0) throw new Error(app.problems.join('\n'));
   await app.page.close();
-  const floorMs = median(times.floor);
-  const oursMs = median(times.ours);
-  const classicMs = median(times.classic);
+  const [seed = [], defaults = [], noAa = [], noShadows = []] = times.frames;
   return {
     size,
     scene: scene.name,
-    floorMs,
-    oursMs,
-    classicMs,
-    oursOverFloor: oursMs / floorMs,
-    oursOverClassic: oursMs / classicMs,
+    peerMs: median(times.peer),
+    seedMs: median(seed),
+    defaultsMs: median(defaults),
+    noAaMs: median(noAa),
+    noShadowsMs: median(noShadows),
   };
-}
-
-/** The default scene with one setting changed at a time: what each feature costs. */
-const FEATURES: { name: string; query: string }[] = [
-  { name: 'defaults (aa, highlights, shadows, nearest)', query: '' },
-  { name: 'aa=0', query: 'aa=0' },
-  { name: 'shadows=0', query: 'shadows=0' },
-  { name: 'specular=0', query: 'specular=0' },
-  { name: 'filter=trilinear', query: 'filter=trilinear' },
-  { name: 'filter=anisotropic', query: 'filter=anisotropic' },
-  { name: 'texture=0', query: 'texture=0' },
-  { name: 'all off (seed features only)', query: 'aa=0&shadows=0&specular=0' },
-];
-
-interface FeatureRow {
-  feature: string;
-  floorMs: number;
-  ms: number;
-  overFloor: number;
-  overDefaults: number;
-}
-
-async function measureFeatures(session: BrowserSession, size: number): Promise<FeatureRow[]> {
-  const app = await session.open(`size=${size}x${size}&animate=0&stats=0`);
-  const times = await app.page.evaluate(
-    async (features, rounds, warmUp) => {
-      const t = window.torusApp;
-      const result: { floor: number[]; frames: number[][] } = { floor: [], frames: features.map(() => []) };
-      for (let k = 0; k < warmUp + rounds; k++) {
-        const f = await t.debug.floorFrame();
-        if (k >= warmUp) result.floor.push(f);
-        for (let i = 0; i < features.length; i++) {
-          const params = Object.fromEntries(new URLSearchParams(features[i] ?? ''));
-          await t.set({ aa: '1', shadows: '1', specular: '1', filter: 'nearest', texture: '1', ...params });
-          const ms = await t.frame();
-          if (k >= warmUp) result.frames[i]?.push(ms);
-        }
-      }
-      return result;
-    },
-    FEATURES.map((f) => f.query),
-    Math.max(3, Math.floor(ROUNDS / 2)),
-    WARM_UP,
-  );
-  if (app.problems.length > 0) throw new Error(app.problems.join('\n'));
-  await app.page.close();
-  const floorMs = median(times.floor);
-  const defaults = median(times.frames[0] ?? []);
-  return FEATURES.map((f, i) => {
-    const ms = median(times.frames[i] ?? []);
-    return { feature: f.name, floorMs, ms, overFloor: ms / floorMs, overDefaults: ms / defaults };
-  });
 }
 
 async function measureSolvers(session: BrowserSession) {
@@ -144,6 +92,7 @@ async function measureSolvers(session: BrowserSession) {
       const ours: number[] = [];
       const classic: number[] = [];
       let timing = '';
+      let undecided = 0;
       for (let k = 0; k <= rounds; k++) {
         const a = await debug.benchSolver(w, h, 'robust');
         const b = await debug.benchSolver(w, h, 'classic');
@@ -152,12 +101,13 @@ async function measureSolvers(session: BrowserSession) {
           classic.push(b.milliseconds);
         }
         timing = a.timing;
+        undecided = a.undecided;
       }
-      return { ours, classic, timing };
+      return { ours, classic, timing, undecided };
     },
     width,
     height,
-    Math.max(3, Math.floor(ROUNDS / 3)),
+    Math.max(3, ROUNDS),
   );
   if (app.problems.length > 0) throw new Error(app.problems.join('\n'));
   await app.page.close();
@@ -167,34 +117,67 @@ async function measureSolvers(session: BrowserSession) {
   return {
     rays,
     timing: result.timing,
+    undecided: result.undecided,
     oursMs,
     classicMs,
-    oursRaysPerSecond: rays / (oursMs / 1000),
-    classicRaysPerSecond: rays / (classicMs / 1000),
+    throughputRatio: classicMs / oursMs,
   };
 }
 
-async function measureFirstFrame(session: BrowserSession): Promise<number> {
-  const samples: number[] = [];
-  for (let k = 0; k < 3; k++) {
-    const app = await session.open('', { waitReady: false });
-    samples.push(
-      await app.page.evaluate(async () => {
-        await window.torusApp.ready;
-        return performance.now();
-      }),
-    );
-    await app.page.close();
-  }
-  return median(samples);
+/** Frames the animation loop submits over a few seconds in a 1280×800 window, and its render scale. */
+async function measureAnimation(session: BrowserSession, deviceScaleFactor: number) {
+  const app = await session.open('stats=1', { width: 1280, height: 800, deviceScaleFactor });
+  const result = await app.page.evaluate(async (seconds) => {
+    const t = window.torusApp;
+    const canvas = document.querySelector('canvas');
+    // Let the controller settle, then count.
+    await new Promise((done) => setTimeout(done, 2000));
+    const start = t.debug.frameCount();
+    const started = performance.now();
+    await new Promise((done) => setTimeout(done, seconds * 1000));
+    const frames = t.debug.frameCount() - start;
+    return {
+      fps: frames / ((performance.now() - started) / 1000),
+      quality: t.debug.loopQuality(),
+      canvas: [canvas?.width ?? 0, canvas?.height ?? 0],
+    };
+  }, ANIMATION_SECONDS);
+  if (app.problems.length > 0) throw new Error(app.problems.join('\n'));
+  await app.page.close();
+  return { deviceScaleFactor, ...result };
 }
 
-function productionJsGzipBytes(): number {
-  const dir = resolve(DIST, 'assets');
-  return readdirSync(dir)
-    .filter((f) => f.endsWith('.js'))
-    .reduce((sum, f) => sum + gzipSync(readFileSync(resolve(dir, f))).length, 0);
+/** Navigation to torusApp.ready, each in a browser launched afresh (cold shader cache). */
+async function measureFirstFrame(): Promise<number[]> {
+  const samples: number[] = [];
+  for (let k = 0; k < 3; k++) {
+    const fresh = await BrowserSession.start();
+    try {
+      const app = await fresh.open('', { waitReady: false });
+      samples.push(
+        await app.page.evaluate(async () => {
+          await window.torusApp.ready;
+          return performance.now();
+        }),
+      );
+    } finally {
+      await fresh.close();
+    }
+  }
+  return samples;
 }
+
+function productionJsGzipBytes(): { main: number; total: number } {
+  const dir = resolve(DIST, 'assets');
+  const sizes = readdirSync(dir)
+    .filter((f) => f.endsWith('.js'))
+    .map((f) => ({ f, bytes: gzipSync(readFileSync(resolve(dir, f))).length }));
+  const main = sizes.find((s) => s.f.startsWith('index-'))?.bytes ?? 0;
+  return { main, total: sizes.reduce((sum, s) => sum + s.bytes, 0) };
+}
+
+const ratio = (a: number, b: number) => (a / b).toFixed(2);
+const share = (without: number, whole: number) => `${(100 * (1 - without / whole)).toFixed(0)} %`;
 
 const session = await BrowserSession.start();
 try {
@@ -202,42 +185,55 @@ try {
   console.log(
     `Benchmark (${quick ? 'quick' : 'full'}): ${version}, WebGPU on SwiftShader, ${ROUNDS} interleaved rounds after ${WARM_UP} warm-up.`,
   );
-  console.log('Method: median GPU time per frame from timestamp queries; floor = constant-colour full-screen pass;');
   console.log(
-    'baseline = classic closed-form solver (solver=classic), both in the same page, interleaved with ours.\n',
+    'Method: median GPU time per frame from timestamp queries (first pass start to last pass end), in one page,',
   );
+  console.log("interleaved with the peer: a plain page's classic closed-form solve + Lambert over the whole canvas.\n");
   const frames: FrameRow[] = [];
   for (const size of SIZES) for (const scene of SCENES) frames.push(await measureFrames(session, size, scene));
-  console.log('| size | scene | floor ms | ours ms | classic ms | ours / floor | ours / classic |');
-  console.log('|---|---|---:|---:|---:|---:|---:|');
+  console.log(
+    '| size | scene | peer ms | seed features ms | ÷ peer | defaults ms | ÷ peer | AA share | shadows share |',
+  );
+  console.log('|---|---|---:|---:|---:|---:|---:|---:|---:|');
   for (const r of frames) {
     console.log(
-      `| ${r.size}² | ${r.scene} | ${r.floorMs.toFixed(2)} | ${r.oursMs.toFixed(2)} | ${r.classicMs.toFixed(2)} | ${r.oursOverFloor.toFixed(2)} | ${r.oursOverClassic.toFixed(2)} |`,
+      `| ${r.size}² | ${r.scene} | ${r.peerMs.toFixed(2)} | ${r.seedMs.toFixed(2)} | ${ratio(r.seedMs, r.peerMs)} | ${r.defaultsMs.toFixed(2)} | ${ratio(r.defaultsMs, r.peerMs)} | ${share(r.noAaMs, r.defaultsMs)} | ${share(r.noShadowsMs, r.defaultsMs)} |`,
     );
   }
-  const features = await measureFeatures(session, SIZES[0] ?? 512);
-  console.log(`\nWhat each feature costs (${SIZES[0]}², default scene, one setting changed at a time):`);
-  console.log('| setting | ms | / floor | / defaults |');
-  console.log('|---|---:|---:|---:|');
-  for (const f of features)
-    console.log(`| ${f.feature} | ${f.ms.toFixed(2)} | ${f.overFloor.toFixed(2)} | ${f.overDefaults.toFixed(2)} |`);
+  console.log('(seed features: aa=0&shadows=0&specular=0; AA and shadows share: 1 - frame without it ÷ default frame)');
+
   const solvers = await measureSolvers(session);
-  console.log(`\nSolver alone (compute pass, ${solvers.rays} rays of the default view, ${solvers.timing}):`);
+  console.log(`\nSolver alone (compute passes, ${solvers.rays} rays of the default view, ${solvers.timing}):`);
   console.log(
-    `  ours    ${solvers.oursMs.toFixed(2)} ms = ${(solvers.oursRaysPerSecond / 1e6).toFixed(1)} M intersections/s`,
+    `  ours    ${solvers.oursMs.toFixed(2)} ms (march for every ray, full search for the ${solvers.undecided} it left undecided)`,
+  );
+  console.log(`  classic ${solvers.classicMs.toFixed(2)} ms`);
+  console.log(`  ours' throughput ÷ classic's: ${solvers.throughputRatio.toFixed(2)}`);
+
+  const animation = [];
+  for (const dpr of [1, 2]) animation.push(await measureAnimation(session, dpr));
+  console.log(
+    `\nAnimation, default settings, 1280×800 window, frames submitted over ${ANIMATION_SECONDS} s (wall clock):`,
+  );
+  for (const a of animation) {
+    console.log(
+      `  device pixel ratio ${a.deviceScaleFactor}: canvas ${a.canvas.join('×')}, ${a.fps.toFixed(1)} fps, loop at scale ${a.quality.scale.toFixed(2)}${a.quality.antialias ? '' : ', anti-aliasing deferred'}`,
+    );
+  }
+
+  const firstFrames = await measureFirstFrame();
+  const js = productionJsGzipBytes();
+  console.log(
+    `\nNavigation to first frame, fresh browser each (median of 3): ${median(firstFrames).toFixed(0)} ms [${firstFrames.map((s) => s.toFixed(0)).join(', ')}]`,
   );
   console.log(
-    `  classic ${solvers.classicMs.toFixed(2)} ms = ${(solvers.classicRaysPerSecond / 1e6).toFixed(1)} M intersections/s`,
+    `Production JS, gzipped: ${(js.main / 1024).toFixed(1)} kB main chunk, ${(js.total / 1024).toFixed(1)} kB in all`,
   );
-  const firstFrameMs = await measureFirstFrame(session);
-  const jsGzipBytes = productionJsGzipBytes();
-  console.log(`\nNavigation to first frame (torusApp.ready, median of 3): ${firstFrameMs.toFixed(0)} ms`);
-  console.log(`Production JS, gzipped: ${(jsGzipBytes / 1024).toFixed(1)} kB`);
   const output = resolve(import.meta.dirname, '../tests/output');
   mkdirSync(output, { recursive: true });
   writeFileSync(
     resolve(output, 'bench.json'),
-    `${JSON.stringify({ browser: version, quick, rounds: ROUNDS, warmUp: WARM_UP, frames, features, solvers, firstFrameMs, jsGzipBytes }, null, 2)}\n`,
+    `${JSON.stringify({ browser: version, quick, rounds: ROUNDS, warmUp: WARM_UP, frames, solvers, animation, firstFrames, js }, null, 2)}\n`,
   );
   console.log(`\nWrote tests/output/bench.json`);
 } finally {

@@ -1,6 +1,7 @@
-// Resources of the torus pass: per-frame uniforms, the pattern texture and its sampler.
-// Every @group/@binding of the render pipeline is declared here; `frame` is written from
-// src/scene/frame-uniforms.ts through one offset table that a unit test holds to this struct.
+// Resources every pass of the torus picture shares (group 0): per-frame uniforms, the pattern
+// texture and its sampler. A pass's own resources (group 1) are declared beside its entry points.
+// `frame` is written from src/scene/frame-uniforms.ts through one offset table that a unit test
+// holds to this struct.
 
 struct Frame {
   cameraRight: vec3f,      // camera basis in the torus frame
@@ -18,39 +19,12 @@ struct Frame {
   albedo: vec3f,           // linear colour of the untextured surface
   worldFromObject: mat3x3f,
   textureRepeat: vec2f,    // whole repeat counts along u and v
-  viewportSize: vec2f,     // drawing buffer in pixels
-  background: vec3f,       // sRGB-encoded, exactly what a miss writes (and the pass clears to)
-  backgroundLinear: vec3f, // the same in linear light, for averaging samples
+  viewportSize: vec2f,     // the camera's picture in pixels (the drawing buffer, or its scaled size)
+  background: vec3f,       // linear; what a miss shows (the shaded pass clears to it too)
+  pixelOrigin: vec2f,      // where the render target's pixel (0, 0) lies in that picture
+  targetSize: vec2f,       // the render pass's viewport in pixels (the picture, or a band of it)
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var patternTexture: texture_2d<f32>;
 @group(0) @binding(2) var patternSampler: sampler;
-
-// Anti-aliasing. The edge pass (shaders/aa-edges.wgsl) reads each pixel's distance (-1 for a
-// miss) and appends runs of 2×2 blocks holding edge pixels to a list, whose head is the indirect
-// draw of the supersampling pass: 6 vertices (a rectangle, two triangles) per listed run, all in
-// a single draw of vertexCount = 6 · runs.
-struct EdgeList {
-  vertexCount: u32,
-  instanceCount: u32,
-  firstVertex: u32,
-  firstInstance: u32,
-  pixels: array<u32>,      // a run: first pixel x | y << 13 | blocks << 26
-}
-
-struct EdgeListWriter {
-  vertexCount: atomic<u32>,
-  instanceCount: u32,
-  firstVertex: u32,
-  firstInstance: u32,
-  pixels: array<u32>,
-}
-
-@group(1) @binding(0) var<storage, read> edgeList: EdgeList;
-@group(2) @binding(0) var primaryDistance: texture_2d<f32>;
-@group(2) @binding(1) var<storage, read_write> edgeListWriter: EdgeListWriter;
-@group(2) @binding(2) var<uniform> edgeBox: vec4u;  // x, y, width, height of the traced box
-
-// Solver benchmark only (shaders/solver-bench.wgsl): one result per ray.
-@group(1) @binding(2) var<storage, read_write> benchDistances: array<f32>;

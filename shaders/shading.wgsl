@@ -1,5 +1,6 @@
-// Lighting and output encoding. Colours are linear until encodeSrgb; `normal`, `toLight` and
-// `toEye` are unit vectors in the same frame, `normal` on the side the eye sees.
+// Lighting. Colours are linear (the shaded view renders through an sRGB view of its target, which
+// encodes them); `normal`, `toLight` and `toEye` are unit vectors in the same frame, `normal` on
+// the side the eye sees.
 
 // Strength of the white Blinn–Phong highlight, over the diffuse term.
 const SPECULAR_STRENGTH: f32 = 0.35;
@@ -16,12 +17,4 @@ fn shadeSpecular(normal: vec3f, toLight: vec3f, toEye: vec3f, shininess: f32, li
   let halfway = normalize(toLight + toEye);
   let facing = select(0.0, lit, dot(normal, toLight) > 0.0);
   return SPECULAR_STRENGTH * pow(max(dot(normal, halfway), 0.0), shininess) * facing;
-}
-
-// IEC 61966-2-1 transfer function: the canvas format stores what it is given.
-fn encodeSrgb(linear: vec3f) -> vec3f {
-  let c = clamp(linear, vec3f(0.0), vec3f(1.0));
-  let low = c * 12.92;
-  let high = 1.055 * pow(c, vec3f(1.0 / 2.4)) - 0.055;
-  return select(high, low, c <= vec3f(0.0031308));
 }

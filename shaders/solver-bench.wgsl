@@ -1,27 +1,66 @@
-// Benchmark only: the intersection alone, in a compute pass, for every pixel ray of the camera in
-// `frame` (viewportSize gives the ray count). Each invocation writes its hit distance (or -1) so
-// that no work can be optimised away.
+// Benchmark and twin check only: the intersection alone, in compute passes, for every pixel ray of
+// the camera in `frame` (viewportSize gives the ray count), with everything the solver needs: the
+// march for every ray, then the full search for the rays it left undecided (listed, and
+// dispatched indirectly). Each ray's world distance (or -1) is written, so no work can be
+// optimised away, with whether the march decided it (1) or the full search (0).
 
-// Run the closed-form baseline instead of the robust solver.
+// Run the closed-form baseline instead (one pass, as published).
 override BENCH_CLASSIC: bool = false;
 
-@compute @workgroup_size(128)
-fn solverBenchMain(@builtin(global_invocation_id) id: vec3u) {
+struct RayList {
+  workgroups: atomic<u32>,  // the indirect dispatch of the second pass: x, y, z
+  y: u32,
+  z: u32,
+  count: atomic<u32>,
+  rays: array<u32>,
+}
+
+@group(1) @binding(0) var<storage, read_write> benchResults: array<vec2f>;
+@group(1) @binding(1) var<storage, read_write> undecided: RayList;
+
+const BENCH_WORKGROUP: u32 = 64u;
+
+fn benchRay(index: u32) -> TraceRay {
   let width = u32(frame.viewportSize.x);
-  let count = width * u32(frame.viewportSize.y);
-  if (id.x >= count) {
+  let pixel = vec2f(f32(index % width) + 0.5, f32(index / width) + 0.5);
+  return primaryRay(pixel, frame.viewportSize, vec2f(frame.tanHalfFovX, frame.tanHalfFovY),
+                    frame.cameraRight, frame.cameraUp, frame.cameraForward, frame.centreInCamera);
+}
+
+fn worldDistance(ray: TraceRay, found: bool, t: f32) -> f32 {
+  return select(-1.0, (t - ray.tMin) * frame.majorRadius, found);
+}
+
+@compute @workgroup_size(64)
+fn benchMarch(@builtin(global_invocation_id) id: vec3u) {
+  if (id.x >= u32(frame.viewportSize.x) * u32(frame.viewportSize.y)) {
     return;
   }
-  let pixel = vec2f(f32(id.x % width) + 0.5, f32(id.x / width) + 0.5);
-  let ray = primaryRay(pixel, frame.viewportSize, vec2f(frame.tanHalfFovX, frame.tanHalfFovY),
-                       frame.cameraRight, frame.cameraUp, frame.cameraForward, frame.centreInCamera);
-  var distance = -1.0;
+  let ray = benchRay(id.x);
   if (BENCH_CLASSIC) {
-    distance = classicTorusIntersect(frame.eyeInObject * frame.majorRadius, ray.dir,
-                                     vec2f(frame.majorRadius, frame.minorRadius * frame.majorRadius));
-  } else {
-    let hit = intersectTorus(ray, frame.minorRadius);
-    distance = select(-1.0, (hit.t - ray.tMin) * frame.majorRadius, hit.found);
+    let t = classicTorusIntersect(frame.eyeInObject * frame.majorRadius, ray.dir,
+                                  vec2f(frame.majorRadius, frame.minorRadius * frame.majorRadius));
+    benchResults[id.x] = vec2f(select(-1.0, t, t > 0.0), 1.0);
+    return;
   }
-  benchDistances[id.x] = distance;
+  let hit = marchTorus(ray, frame.minorRadius);
+  benchResults[id.x] = vec2f(worldDistance(ray, hit.found, hit.t), 1.0);
+  if (!hit.certain) {
+    let slot = atomicAdd(&undecided.count, 1u);
+    if (slot % BENCH_WORKGROUP == 0u) {
+      atomicAdd(&undecided.workgroups, 1u);
+    }
+    undecided.rays[slot] = id.x;
+  }
+}
+
+@compute @workgroup_size(64)
+fn benchSearch(@builtin(global_invocation_id) id: vec3u) {
+  if (id.x >= atomicLoad(&undecided.count)) {
+    return;
+  }
+  let index = undecided.rays[id.x];
+  let ray = benchRay(index);
+  let hit = searchTorus(ray, frame.minorRadius);
+  benchResults[index] = vec2f(worldDistance(ray, hit.found, hit.t), 0.0);
 }

@@ -1,4 +1,4 @@
-// window.torusApp, the script API of the scene contract (../shared/scene-contract.md), for tests,
+// window.torusApp, the script API of the scene contract (docs/scene-contract.md), for tests,
 // benchmarks and anyone driving the app from the console.
 
 import type { Pixels } from '../gpu/canvas-readback';
@@ -19,15 +19,33 @@ export interface TorusAppApi {
   readonly debug: {
     /** Frames submitted to the GPU since the page loaded. */
     frameCount(): number;
-    /** Draws the benchmark floor, a constant-colour full-screen pass; its GPU milliseconds. */
-    floorFrame(): Promise<number>;
-    /** Intersects every pixel ray of the current camera at width×height with one solver, alone. */
-    benchSolver(width: number, height: number, solver: Solver): Promise<SolverBenchResult>;
+    /** The render scale and anti-aliasing the animation loop drew its last frame with. */
+    loopQuality(): { scale: number; antialias: boolean };
+    /**
+     * Draws the benchmark peer, a plain page's classic solve and Lambert light over the whole
+     * canvas with the current camera; its GPU milliseconds.
+     */
+    peerFrame(): Promise<number>;
+    /**
+     * Intersects every pixel ray of the current camera at width×height with one solver, alone;
+     * with `results`, also each ray's world distance (-1 a miss) and whether the march decided it.
+     */
+    benchSolver(
+      width: number,
+      height: number,
+      solver: Solver,
+      options?: { results?: boolean },
+    ): Promise<SolverBenchReport>;
     /** Loses the GPU device as a reset would; resolves once the app has recovered. */
     loseDevice(): Promise<void>;
     /** Compiles WGSL files as the app does; the errors with file and line. */
     shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]>;
   };
+}
+
+export interface SolverBenchReport extends Omit<SolverBenchResult, 'results'> {
+  /** Per ray: [distance, 1 if the march decided it else 0], flattened. */
+  readonly results: number[] | null;
 }
 
 declare global {
@@ -55,15 +73,24 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
     state: () => app.describe(),
     debug: {
       frameCount: () => app.frameCount,
-      floorFrame: async () => {
+      loopQuality: () => ({ ...app.loopQuality }),
+      peerFrame: async () => {
         await ready;
-        return app.withGpu((gpu) => gpu.floorFrame());
-      },
-      benchSolver: async (width, height, solver) => {
-        await ready;
-        return app.withGpu((gpu, state, seconds) =>
-          gpu.benchSolver(frameValues(state, seconds, width, height), solver, shaderVariant(state).factoredField),
+        return app.withGpu((gpu, state, seconds, canvas) =>
+          gpu.diagnostics.peerFrame(frameValues(state, seconds, canvas.width, canvas.height)),
         );
+      },
+      benchSolver: async (width, height, solver, options = {}) => {
+        await ready;
+        const result = await app.withGpu((gpu, state, seconds) =>
+          gpu.diagnostics.benchSolver(
+            frameValues(state, seconds, width, height),
+            solver,
+            shaderVariant(state).factoredField,
+            options.results ?? false,
+          ),
+        );
+        return { ...result, results: result.results ? Array.from(result.results) : null };
       },
       loseDevice: async () => {
         await ready;
@@ -71,7 +98,7 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
       },
       shaderErrors: async (parts) => {
         await ready;
-        return app.withGpu((gpu) => gpu.shaderErrors(parts));
+        return app.withGpu((gpu) => gpu.diagnostics.shaderErrors(parts));
       },
     },
   };

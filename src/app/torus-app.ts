@@ -4,41 +4,50 @@
 
 import type { Pixels } from '../gpu/canvas-readback';
 import type { Vec3 } from '../math/vec3';
-import { framePlan, resolveEye } from '../scene/frame-values';
+import { framePlan, resolveEye, type FramePlan } from '../scene/frame-values';
 import { applyParams, formatQuery, formatState, type ParamInput } from '../scene/params';
-import { shaderVariant, variantKey } from '../scene/shader-variant';
+import { shaderVariant, variantKey, withoutAntialiasing } from '../scene/shader-variant';
 import { DEFAULT_STATE, MAX_CANVAS_SIZE, foldPose, type SceneState } from '../scene/state';
 import { AnimationClock } from './animation-clock';
 import { CanvasSizer } from './canvas-sizer';
-import { GpuScene, type FrameResult } from './gpu-scene';
+import { GpuSession, type FrameResult } from '../gpu/gpu-session';
 import { FrameLoop } from './frame-loop';
+import { FULL_QUALITY, QualityController, type LoopQuality } from './quality-controller';
 import { PatternLibrary } from './pattern-library';
 import { usableState } from './usable-state';
 
 export class TorusApp {
-  private gpu: GpuScene | null = null;
+  private gpu: GpuSession | null = null;
   private texture: GPUTexture | null = null;
   private textureRequest = 0;
   private sizer: CanvasSizer | null = null;
   private readonly clock = new AnimationClock();
   private readonly listeners = new Set<(state: SceneState) => void>();
   private submittedFrames = 0;
-  private readonly loop = new FrameLoop({
-    // A frame whose pipeline is still being built is skipped; commit() asks again once it is ready.
-    canDraw: () => this.gpu !== null && this.texture !== null && this.gpu.renderer.isReady(shaderVariant(this.state)),
-    animating: () => this.state.animate && this.gpu !== null,
-    drawLoopFrame: async () => {
-      const frame = await this.render(false, false);
-      this.onFrame?.(frame.milliseconds, frame.gpu);
+  private lastLoopQuality: LoopQuality = FULL_QUALITY;
+  private readonly loop = new FrameLoop(
+    {
+      // A frame whose pipeline is still being built is skipped; commit() asks again once it is ready.
+      canDraw: () => this.gpu !== null && this.texture !== null && this.gpu.renderer.isReady(shaderVariant(this.state)),
+      animating: () => this.state.animate && this.gpu !== null,
+      // Debug views are always drawn at full quality.
+      reducible: () => this.state.view === 'shaded',
+      drawLoopFrame: async (quality) => {
+        const frame = await this.render({ readPixels: false, asked: false, quality });
+        this.lastLoopQuality = frame.quality;
+        this.onFrame?.(frame.milliseconds, frame.gpu, frame.quality.scale);
+        return frame.full;
+      },
     },
-  });
+    new QualityController(window.devicePixelRatio || 1),
+  );
   /** Pending while a lost device is being replaced. */
   private recovery: Promise<void> | null = null;
   readonly patterns = new PatternLibrary();
   /** Told when the GPU is gone for good (no adapter or device after a loss). */
   onFatal: ((message: string) => void) | null = null;
-  /** Told of every frame the animation loop draws: milliseconds, and whether they are GPU time. */
-  onFrame: ((milliseconds: number, gpu: boolean) => void) | null = null;
+  /** Told of every frame the animation loop draws: milliseconds (GPU time if `gpu`) and its render scale. */
+  onFrame: ((milliseconds: number, gpu: boolean, scale: number) => void) | null = null;
 
   constructor(
     private readonly canvas: HTMLCanvasElement,
@@ -53,6 +62,7 @@ export class TorusApp {
     const sized = new Promise<void>((resolve) => {
       this.sizer = new CanvasSizer(this.canvas, this.maxCanvasSide(), () => {
         resolve();
+        this.prepareCanvasTargets();
         this.requestRender();
       });
     });
@@ -63,10 +73,16 @@ export class TorusApp {
     if (this.state.animate) this.clock.start();
     await this.frame();
     if (this.state.animate) this.requestRender();
+    this.prepareLoopPipelines();
   }
 
-  private createScene(): Promise<GpuScene> {
-    return GpuScene.create(this.canvas, shaderVariant(this.state), (info) => this.deviceLost(info));
+  /** What the loop draws while the picture moves, built off the first frame's path. */
+  private prepareLoopPipelines(): void {
+    void this.gpu?.renderer.preparePipeline(withoutAntialiasing(shaderVariant(this.state))).catch(() => undefined);
+  }
+
+  private createScene(): Promise<GpuSession> {
+    return GpuSession.create(this.canvas, shaderVariant(this.state), (info) => this.deviceLost(info));
   }
 
   /**
@@ -92,8 +108,10 @@ export class TorusApp {
         await gpu.renderer.preparePipeline(shaderVariant(this.state));
         this.gpu = gpu;
         await this.showPattern(this.state.pattern);
+        this.prepareCanvasTargets();
         this.notify('The GPU was reset; the picture has been restored.');
         this.requestRender();
+        this.prepareLoopPipelines();
         return;
       } catch (error) {
         if (attempt === attempts) {
@@ -117,6 +135,11 @@ export class TorusApp {
 
   subscribe(listener: (state: SceneState) => void): void {
     this.listeners.add(listener);
+  }
+
+  /** The quality the animation loop drew its last frame at. */
+  get loopQuality(): LoopQuality {
+    return this.lastLoopQuality;
   }
 
   /** Frames submitted to the GPU so far (render on demand keeps this still when idle). */
@@ -179,13 +202,15 @@ export class TorusApp {
 
   /** Draws one frame now; resolves with its GPU milliseconds (wall time without timestamps). */
   frame(): Promise<number> {
-    return this.enqueue(async () => (await this.render(false, true)).milliseconds);
+    return this.enqueue(
+      async () => (await this.render({ readPixels: false, asked: true, quality: FULL_QUALITY })).milliseconds,
+    );
   }
 
   /** Draws one frame and reads the canvas texture back. */
   pixels(): Promise<Pixels> {
     return this.enqueue(async () => {
-      const { pixels } = await this.render(true, true);
+      const { pixels } = await this.render({ readPixels: true, asked: true, quality: FULL_QUALITY });
       if (!pixels) throw new Error('no pixels were read');
       return pixels;
     });
@@ -206,19 +231,20 @@ export class TorusApp {
       return gpu.renderOffscreen(
         width,
         height,
-        (encoder, target, band, first, targets) =>
-          gpu.renderer.encode(encoder, target, plan, texture, { keep: !first, within: band, targets }),
+        (encoder, output, area) => gpu.renderer.encode(encoder, output, plan, texture, { area }),
         onProgress,
       );
     });
   }
 
   /** Runs `task` on the GPU scene in turn with the frames (after any device rebuild). */
-  withGpu<T>(task: (gpu: GpuScene, state: SceneState, seconds: number) => Promise<T>): Promise<T> {
-    return this.enqueue(() => task(this.ready(), this.state, this.clock.seconds()));
+  withGpu<T>(
+    task: (gpu: GpuSession, state: SceneState, seconds: number, canvas: HTMLCanvasElement) => Promise<T>,
+  ): Promise<T> {
+    return this.enqueue(() => task(this.ready(), this.state, this.clock.seconds(), this.canvas));
   }
 
-  private ready(): GpuScene {
+  private ready(): GpuSession {
     if (!this.gpu) throw new Error('The GPU is not ready.');
     return this.gpu;
   }
@@ -250,7 +276,9 @@ export class TorusApp {
       }
     }
     await Promise.all(waits);
+    this.prepareCanvasTargets();
     this.requestRender();
+    if (variantKey(shaderVariant(next)) !== variantKey(shaderVariant(previous))) this.prepareLoopPipelines();
   }
 
   /** Values the app cannot use are replaced by what it had, with a console warning. */
@@ -304,22 +332,45 @@ export class TorusApp {
     if (this.gpu && this.texture) this.loop.request();
   }
 
-  /** `asked`: a frame asked for through the API, always timed, whose pipeline is awaited. */
-  private async render(readPixels: boolean, asked: boolean): Promise<FrameResult> {
+  /** The canvas's targets, made when its size or the view changes rather than in a frame. */
+  private prepareCanvasTargets(): void {
+    const variant = shaderVariant(this.state);
+    this.gpu?.renderer.prepareTargets(this.canvas.width, this.canvas.height, {
+      scaled: this.state.view === 'shaded',
+      antialias: variant.aa,
+    });
+  }
+
+  /**
+   * One frame into the canvas. `asked`: through the API, always timed and at full quality, its
+   * pipelines awaited. A loop frame below full quality traces a scaled picture and defers
+   * anti-aliasing where `quality` says so (if those pipelines are ready; else it is full).
+   */
+  private async render(options: { readPixels: boolean; asked: boolean; quality: LoopQuality }): Promise<RenderedFrame> {
     const gpu = this.ready();
-    if (asked) await gpu.renderer.preparePipeline(shaderVariant(this.state));
+    const full = shaderVariant(this.state);
+    if (options.asked) await gpu.renderer.preparePipeline(full);
     const texture = this.texture;
     if (!texture) throw new Error('The renderer is not ready.');
-    const plan = framePlan(this.state, this.clock.seconds(), this.canvas.width, this.canvas.height);
+    const reduced = withoutAntialiasing(full);
+    const quality = options.quality.antialias || gpu.renderer.isReady(reduced) ? options.quality : FULL_QUALITY;
+    const plan = framePlan(this.state, this.clock.seconds(), this.canvas.width, this.canvas.height, quality.scale);
+    const drawn: FramePlan = quality.antialias ? plan : { ...plan, variant: reduced };
     this.submittedFrames += 1;
-    return gpu.submit(
-      (encoder, target, timestampWrites, targets) =>
-        gpu.renderer.encode(encoder, target, plan, texture, { timestampWrites, targets }),
+    const frame = await gpu.submit(
+      (encoder, output, timestamps) => gpu.renderer.encode(encoder, output, drawn, texture, { timestamps }),
       {
-        readPixels,
+        readPixels: options.readPixels,
         // Frames of the animation loop are timed only for the frame-time display.
-        timed: asked || this.state.stats,
+        timed: options.asked || this.state.stats,
       },
     );
+    return { ...frame, quality, full: quality.scale >= 1 && variantKey(drawn.variant) === variantKey(full) };
   }
+}
+
+interface RenderedFrame extends FrameResult {
+  readonly quality: LoopQuality;
+  /** The picture is the full-quality one (what frame() and a fresh load draw). */
+  readonly full: boolean;
 }

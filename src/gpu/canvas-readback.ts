@@ -1,10 +1,18 @@
-// Reads the canvas texture back as RGBA8 rows, top row first: the picture exactly as rendered,
-// with no compositor in between. The staging buffer is kept and only remade when the size changes.
+// Reads a picture back as RGBA8 rows, top row first: exactly as rendered, with no compositor in
+// between. A picture may arrive in bands (large exports), each copied into its rows of one
+// staging buffer; the buffer is kept and only remade when the size changes.
 
 export interface Pixels {
   readonly width: number;
   readonly height: number;
   readonly data: Uint8Array;
+}
+
+/** Rows `rows` of a texture, from its row `sourceY`, land at row `targetY` of the picture. */
+export interface BandCopy {
+  readonly sourceY: number;
+  readonly targetY: number;
+  readonly rows: number;
 }
 
 export class CanvasReadback {
@@ -15,21 +23,15 @@ export class CanvasReadback {
 
   constructor(private readonly device: GPUDevice) {}
 
-  /** Encodes the copy of `texture` (a COPY_SRC canvas texture) into the staging buffer. */
-  copy(encoder: GPUCommandEncoder, texture: GPUTexture): void {
-    const bytesPerRow = Math.ceil((texture.width * 4) / 256) * 256;
-    if (!this.buffer || this.width !== texture.width || this.height !== texture.height) {
-      this.buffer?.destroy();
-      this.buffer = this.device.createBuffer({
-        label: 'CanvasReadback.staging',
-        size: bytesPerRow * texture.height,
-        usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST,
-      });
-      this.width = texture.width;
-      this.height = texture.height;
-      this.bytesPerRow = bytesPerRow;
-    }
-    encoder.copyTextureToBuffer({ texture }, { buffer: this.buffer, bytesPerRow }, [texture.width, texture.height]);
+  /** Encodes the copy of `texture` (COPY_SRC), or of one band of it, into the staging buffer. */
+  copy(encoder: GPUCommandEncoder, texture: GPUTexture, band?: BandCopy, pictureHeight = texture.height): void {
+    const buffer = this.allocate(texture.width, pictureHeight);
+    const { sourceY, targetY, rows } = band ?? { sourceY: 0, targetY: 0, rows: texture.height };
+    encoder.copyTextureToBuffer(
+      { texture, origin: [0, sourceY] },
+      { buffer, bytesPerRow: this.bytesPerRow, offset: targetY * this.bytesPerRow },
+      [texture.width, rows],
+    );
   }
 
   /** Frees the staging buffer. */
@@ -57,5 +59,19 @@ export class CanvasReadback {
       }
     }
     return { width: this.width, height: this.height, data };
+  }
+
+  private allocate(width: number, height: number): GPUBuffer {
+    if (this.buffer && this.width === width && this.height === height) return this.buffer;
+    this.buffer?.destroy();
+    this.bytesPerRow = Math.ceil((width * 4) / 256) * 256;
+    this.buffer = this.device.createBuffer({
+      label: 'CanvasReadback.staging',
+      size: this.bytesPerRow * height,
+      usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST,
+    });
+    this.width = width;
+    this.height = height;
+    return this.buffer;
   }
 }

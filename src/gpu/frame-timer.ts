@@ -1,5 +1,27 @@
-// GPU time of a render pass from timestamp queries. One query set and one readback buffer, made
-// once; a frame whose readback is still in flight simply goes untimed.
+// GPU time of a frame from timestamp queries, from the start of its first pass to the end of its
+// last. One query set and one readback buffer, made once; a frame whose readback is still in
+// flight simply goes untimed.
+
+/** Where a frame's passes write their timestamps: at the start of the first, the end of the last. */
+export interface FrameTimestamps {
+  readonly querySet: GPUQuerySet;
+  readonly beginIndex: number;
+  readonly endIndex: number;
+}
+
+/** The timestamp writes of a frame of one pass. */
+export function passTimestamps(
+  timestamps: FrameTimestamps | undefined,
+): Pick<GPURenderPassDescriptor, 'timestampWrites'> {
+  if (!timestamps) return {};
+  return {
+    timestampWrites: {
+      querySet: timestamps.querySet,
+      beginningOfPassWriteIndex: timestamps.beginIndex,
+      endOfPassWriteIndex: timestamps.endIndex,
+    },
+  };
+}
 
 export class FrameTimer {
   private readonly querySet: GPUQuerySet;
@@ -22,11 +44,11 @@ export class FrameTimer {
     });
   }
 
-  /** Timestamp writes for the next pass, or undefined while the previous reading is in flight. */
-  passTimestamps(): GPURenderPassTimestampWrites | GPUComputePassTimestampWrites | undefined {
+  /** Timestamps for the next frame, or undefined while the previous reading is in flight. */
+  frameTimestamps(): FrameTimestamps | undefined {
     if (this.reading) return undefined;
     this.pending = true;
-    return { querySet: this.querySet, beginningOfPassWriteIndex: 0, endOfPassWriteIndex: 1 };
+    return { querySet: this.querySet, beginIndex: 0, endIndex: 1 };
   }
 
   /** Call after the timed pass, in the same encoder. */

@@ -2,19 +2,25 @@
 // and compiler messages are mapped back to the file and line they came from.
 
 import aaEdges from '../../shaders/aa-edges.wgsl?raw';
-import aaQuads from '../../shaders/aa-quads.wgsl?raw';
 import bindings from '../../shaders/bindings.wgsl?raw';
 import cameraRay from '../../shaders/camera-ray.wgsl?raw';
 import classicTorus from '../../shaders/classic-torus.wgsl?raw';
-import constantColour from '../../shaders/constant-colour.wgsl?raw';
 import fullscreen from '../../shaders/fullscreen.wgsl?raw';
 import mipmap from '../../shaders/mipmap.wgsl?raw';
-import render from '../../shaders/render.wgsl?raw';
+import peer from '../../shaders/peer.wgsl?raw';
+import picture from '../../shaders/picture.wgsl?raw';
+import pixelList from '../../shaders/pixel-list.wgsl?raw';
+import primary from '../../shaders/primary.wgsl?raw';
+import refine from '../../shaders/refine.wgsl?raw';
 import shading from '../../shaders/shading.wgsl?raw';
 import solverBench from '../../shaders/solver-bench.wgsl?raw';
-import torusIntersect from '../../shaders/torus-intersect.wgsl?raw';
+import supersample from '../../shaders/supersample.wgsl?raw';
+import torusMarch from '../../shaders/torus-march.wgsl?raw';
+import torusQuartic from '../../shaders/torus-quartic.wgsl?raw';
+import torusSearch from '../../shaders/torus-search.wgsl?raw';
 import torusShadow from '../../shaders/torus-shadow.wgsl?raw';
 import torusSurface from '../../shaders/torus-surface.wgsl?raw';
+import upscale from '../../shaders/upscale.wgsl?raw';
 
 export interface ShaderPart {
   readonly file: string;
@@ -28,38 +34,55 @@ export interface SourceLocation {
 
 export interface AssembledShader {
   readonly code: string;
+  /** Names of the module's `override` declarations (pipeline constants). */
+  readonly overrides: ReadonlySet<string>;
   /** File and line of a 1-based line of `code`. */
   locate(line: number): SourceLocation;
 }
 
 const part = (file: string, code: string): ShaderPart => ({ file: `shaders/${file}`, code });
 
+/** The solver: the quartic's set-up, the straight-line march and the full search. */
+const SOLVER_PARTS: readonly ShaderPart[] = [
+  part('camera-ray.wgsl', cameraRay),
+  part('torus-quartic.wgsl', torusQuartic),
+  part('torus-march.wgsl', torusMarch),
+  part('torus-search.wgsl', torusSearch),
+  part('classic-torus.wgsl', classicTorus),
+];
+
+/** The torus picture: every render pass of a frame (primary, refine, supersample). */
 export const RENDER_SHADER_PARTS: readonly ShaderPart[] = [
   part('bindings.wgsl', bindings),
   part('fullscreen.wgsl', fullscreen),
-  part('aa-quads.wgsl', aaQuads),
-  part('camera-ray.wgsl', cameraRay),
-  part('torus-intersect.wgsl', torusIntersect),
-  part('classic-torus.wgsl', classicTorus),
+  part('pixel-list.wgsl', pixelList),
+  ...SOLVER_PARTS,
   part('torus-surface.wgsl', torusSurface),
   part('torus-shadow.wgsl', torusShadow),
   part('shading.wgsl', shading),
-  part('render.wgsl', render),
+  part('picture.wgsl', picture),
+  part('primary.wgsl', primary),
+  part('refine.wgsl', refine),
+  part('supersample.wgsl', supersample),
 ];
 
-/** The solver benchmark: intersections alone, in a compute pass. */
+/** The solver alone, in compute passes: benchmark and the GPU side of the twin check. */
 export const SOLVER_BENCH_SHADER_PARTS: readonly ShaderPart[] = [
   part('bindings.wgsl', bindings),
-  part('camera-ray.wgsl', cameraRay),
-  part('torus-intersect.wgsl', torusIntersect),
-  part('classic-torus.wgsl', classicTorus),
+  ...SOLVER_PARTS,
   part('solver-bench.wgsl', solverBench),
 ];
 
-/** Anti-aliasing edge pass: lists the edge pixels for the supersampling pass. */
+/** Anti-aliasing edge pass: lists the blocks with edge pixels for the supersampling pass. */
 export const EDGE_SHADER_PARTS: readonly ShaderPart[] = [
-  part('bindings.wgsl', bindings),
+  part('pixel-list.wgsl', pixelList),
   part('aa-edges.wgsl', aaEdges),
+];
+
+/** The adaptive render scale's upscale from the traced part of a kept target. */
+export const UPSCALE_SHADER_PARTS: readonly ShaderPart[] = [
+  part('fullscreen.wgsl', fullscreen),
+  part('upscale.wgsl', upscale),
 ];
 
 /** Mip generation: a full-screen triangle averaging the level above. */
@@ -69,10 +92,13 @@ export const MIPMAP_SHADER_PARTS: readonly ShaderPart[] = [
   part('mipmap.wgsl', mipmap),
 ];
 
-/** The benchmark floor: a full-screen triangle of one colour. */
-export const FLOOR_SHADER_PARTS: readonly ShaderPart[] = [
+/** The benchmark peer: the plain classic-solver page's one pass. */
+export const PEER_SHADER_PARTS: readonly ShaderPart[] = [
+  part('bindings.wgsl', bindings),
   part('fullscreen.wgsl', fullscreen),
-  part('constant-colour.wgsl', constantColour),
+  part('camera-ray.wgsl', cameraRay),
+  part('classic-torus.wgsl', classicTorus),
+  part('peer.wgsl', peer),
 ];
 
 export function assembleShader(parts: readonly ShaderPart[]): AssembledShader {
@@ -86,13 +112,23 @@ export function assembleShader(parts: readonly ShaderPart[]): AssembledShader {
     chunks.push(text);
     next += count;
   }
+  const code = chunks.join('');
   return {
-    code: chunks.join(''),
+    code,
+    overrides: new Set([...code.matchAll(/^override\s+(\w+)/gm)].map((m) => m[1] ?? '')),
     locate(line: number): SourceLocation {
       const found = starts.find((s) => line >= s.first && line < s.first + s.count);
       return found ? { file: found.file, line: line - found.first + 1 } : { file: 'shader', line };
     },
   };
+}
+
+/** The pipeline constants among `values` that `shader` declares (a pipeline may set no others). */
+export function pipelineConstants(
+  shader: AssembledShader,
+  values: Readonly<Record<string, number>>,
+): Record<string, number> {
+  return Object.fromEntries(Object.entries(values).filter(([name]) => shader.overrides.has(name)));
 }
 
 export class ShaderCompileError extends Error {

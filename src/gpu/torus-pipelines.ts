@@ -1,14 +1,26 @@
-// The torus pass's pipelines, one set per shader variant, built once when a state first needs
-// them: the primary pipeline (one ray per pixel; with anti-aliasing it also writes each pixel's
-// distance) and, with anti-aliasing, the supersampled pipeline, drawn as one quad per listed
-// edge pixel.
+// The torus picture's pipelines, one set per shader variant, built once when a state first needs
+// them: primary (the march, one ray per pixel; with anti-aliasing it also writes each pixel's
+// distance), refine (the full search for the pixels the march left undecided) and, with
+// anti-aliasing, supersample (the listed edge blocks, 16 rays per pixel). The shaded view renders
+// through the sRGB view of its target, the debug views through the plain one.
 
 import { overrideConstants, variantKey, type ShaderVariant } from '../scene/shader-variant';
-import { DISTANCE_FORMAT } from './edge-pass';
+import type { PictureLayouts } from './picture-layouts';
+import { DISTANCE_FORMAT } from './render-targets';
+import { pipelineConstants, type AssembledShader } from './shader-source';
 
 export interface VariantPipelines {
   readonly primary: GPURenderPipeline;
-  readonly supersampled: GPURenderPipeline | null;
+  readonly refine: GPURenderPipeline;
+  readonly supersample: GPURenderPipeline | null;
+  /** The format the picture is rendered through. */
+  readonly format: GPUTextureFormat;
+}
+
+/** The picture formats: the canvas's storage format and its sRGB view. */
+export interface PictureFormats {
+  readonly plain: GPUTextureFormat;
+  readonly srgb: GPUTextureFormat;
 }
 
 export class TorusPipelines {
@@ -17,11 +29,10 @@ export class TorusPipelines {
 
   constructor(
     private readonly device: GPUDevice,
-    private readonly format: GPUTextureFormat,
+    private readonly formats: PictureFormats,
     private readonly module: GPUShaderModule,
-    private readonly layout: GPUPipelineLayout,
-    /** Adds the edge list (group 1) for the supersampled pipeline. */
-    private readonly supersampledLayout: GPUPipelineLayout,
+    private readonly shader: AssembledShader,
+    private readonly layouts: PictureLayouts,
   ) {}
 
   get(variant: ShaderVariant): VariantPipelines | undefined {
@@ -43,34 +54,29 @@ export class TorusPipelines {
   }
 
   private async build(variant: ShaderVariant, key: string): Promise<VariantPipelines> {
-    const constants = overrideConstants(variant);
-    const stage = (entryPoint: string, targets: GPUColorTargetState[]): GPUFragmentState => ({
-      module: this.module,
-      entryPoint,
-      targets,
-      constants,
-    });
-    const base = {
-      layout: this.layout,
-      vertex: { module: this.module, entryPoint: 'fullscreenVertex' },
-      primitive: { topology: 'triangle-list' as const },
-    };
-    const primary = this.device.createRenderPipelineAsync({
-      ...base,
-      label: `TorusPipelines.primary(${key})`,
-      fragment: variant.aa
-        ? stage('fragmentMainWithDistance', [{ format: this.format }, { format: DISTANCE_FORMAT }])
-        : stage('fragmentMain', [{ format: this.format }]),
-    });
-    const supersampled = variant.aa
-      ? this.device.createRenderPipelineAsync({
-          ...base,
-          label: `TorusPipelines.supersampled(${key})`,
-          layout: this.supersampledLayout,
-          vertex: { module: this.module, entryPoint: 'edgeQuadVertex' },
-          fragment: stage('fragmentMainSupersampled', [{ format: this.format }]),
-        })
+    const constants = pipelineConstants(this.shader, overrideConstants(variant));
+    const format = variant.view === 'shaded' ? this.formats.srgb : this.formats.plain;
+    const colour: GPUColorTargetState[] = variant.aa ? [{ format }, { format: DISTANCE_FORMAT }] : [{ format }];
+    const pipeline = (
+      name: string,
+      layout: GPUPipelineLayout,
+      vertexEntry: string,
+      fragmentEntry: string,
+      targets: GPUColorTargetState[],
+    ) =>
+      this.device.createRenderPipelineAsync({
+        label: `TorusPipelines.${name}(${key})`,
+        layout,
+        vertex: { module: this.module, entryPoint: vertexEntry, constants },
+        fragment: { module: this.module, entryPoint: fragmentEntry, targets, constants },
+        primitive: { topology: 'triangle-list' },
+      });
+    const withDistance = variant.aa ? 'WithDistance' : '';
+    const primary = pipeline('primary', this.layouts.primary, 'fullscreenVertex', `primaryMain${withDistance}`, colour);
+    const refine = pipeline('refine', this.layouts.refine, 'refineVertex', `refineMain${withDistance}`, colour);
+    const supersample = variant.aa
+      ? pipeline('supersample', this.layouts.supersample, 'edgeBlockVertex', 'supersampleMain', [{ format }])
       : Promise.resolve(null);
-    return { primary: await primary, supersampled: await supersampled };
+    return { primary: await primary, refine: await refine, supersample: await supersample, format };
   }
 }

@@ -1,77 +1,76 @@
-// The torus pass: a full-screen triangle whose fragment shader ray-traces the torus, scissored to
-// the torus's screen bound; with anti-aliasing, an edge pass lists the edge pixels and a
-// supersampling pass traces them again.
-// Builds its uniform buffer, samplers and bind-group layout once; a frame writes the uniforms and
-// encodes one to three passes.
+// The torus picture of one frame: the primary pass (every pixel of the torus's screen bound
+// marched in straight-line code and shaded), the refine pass (the full search for the pixels the
+// march left undecided), with anti-aliasing the edge and supersampling passes, and below full
+// scale the upscale pass. Owns its uniforms, samplers, bind groups, pipelines and per-size
+// targets, all made once; a frame writes the uniforms and encodes its passes.
 
 import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
 import type { FramePlan } from '../scene/frame-values';
 import type { PixelRect } from '../scene/screen-bound';
 import type { ShaderVariant } from '../scene/shader-variant';
 import type { Filter } from '../scene/state';
-import { AntialiasTargets, EdgePass } from './edge-pass';
+import { EdgePass } from './edge-pass';
+import type { FrameTimestamps } from './frame-timer';
+import { createPictureLayouts, type PictureLayouts } from './picture-layouts';
+import { RenderTargets, type TargetLayouts } from './render-targets';
 import { RENDER_SHADER_PARTS, assembleShader, compileShader } from './shader-source';
-import { TorusPipelines } from './torus-pipelines';
+import { TorusPipelines, type PictureFormats } from './torus-pipelines';
+import { UpscalePass } from './upscale-pass';
 
 export interface EncodeOptions {
-  readonly timestampWrites?: GPURenderPassTimestampWrites | undefined;
-  /** Keep what the target holds outside the traced box (tiled exports) instead of clearing it. */
-  readonly keep?: boolean;
-  /** Trace only inside this box as well. */
-  readonly within?: PixelRect;
-  /** Distance target and edge list of the picture's size; needed when the plan anti-aliases. */
-  readonly targets?: AntialiasTargets;
+  readonly timestamps?: FrameTimestamps | undefined;
+  /**
+   * The part of the plan's picture the output holds, in its pixels (a band of a large export);
+   * by default all of it.
+   */
+  readonly area?: PixelRect;
 }
+
+/** Sizes whose targets are kept, so that switching between a few sizes reuses them. */
+const KEPT_TARGET_SIZES = 3;
 
 export class TorusRenderer {
   private readonly uniformBuffer: GPUBuffer;
   private readonly uniformData = new ArrayBuffer(FRAME_SIZE);
   private readonly samplers: Record<Filter, GPUSampler>;
-  private readonly layout: GPUBindGroupLayout;
   private readonly bindGroups = new WeakMap<GPUTexture, Map<Filter, GPUBindGroup>>();
+  private readonly targets = new Map<string, RenderTargets>();
+  private readonly targetLayouts: TargetLayouts;
 
   private constructor(
     private readonly device: GPUDevice,
+    private readonly formats: PictureFormats,
+    private readonly layouts: PictureLayouts,
     private readonly pipelines: TorusPipelines,
     private readonly edges: EdgePass,
-    layout: GPUBindGroupLayout,
+    private readonly upscale: UpscalePass,
   ) {
-    this.layout = layout;
     this.uniformBuffer = device.createBuffer({
       label: 'TorusRenderer.uniforms',
       size: FRAME_SIZE,
       usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST,
     });
     this.samplers = createSamplers(device);
+    this.targetLayouts = {
+      picture: layouts,
+      edges: edges.layout,
+      upscale: upscale.layout,
+      upscaleSampler: upscale.sampler,
+    };
   }
 
   /** Compiles the shaders and the pipelines of `first`; throws ShaderCompileError with file and line. */
-  static async create(device: GPUDevice, format: GPUTextureFormat, first: ShaderVariant): Promise<TorusRenderer> {
-    const module = await compileShader(device, 'TorusRenderer.shader', assembleShader(RENDER_SHADER_PARTS));
-    const layout = device.createBindGroupLayout({
-      label: 'TorusRenderer.bindGroupLayout',
-      entries: [
-        { binding: 0, visibility: GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
-        { binding: 1, visibility: GPUShaderStage.FRAGMENT, texture: { sampleType: 'float' } },
-        { binding: 2, visibility: GPUShaderStage.FRAGMENT, sampler: { type: 'filtering' } },
-      ],
-    });
-    const quadLayout = device.createBindGroupLayout({
-      label: 'TorusRenderer.edgeListLayout',
-      entries: [{ binding: 0, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } }],
-    });
-    const pipelineLayout = device.createPipelineLayout({
-      label: 'TorusRenderer.pipelineLayout',
-      bindGroupLayouts: [layout],
-    });
-    const supersampledLayout = device.createPipelineLayout({
-      label: 'TorusRenderer.supersampledLayout',
-      bindGroupLayouts: [layout, quadLayout],
-    });
-    const pipelines = new TorusPipelines(device, format, module, pipelineLayout, supersampledLayout);
-    const renderer = new TorusRenderer(device, pipelines, await EdgePass.create(device, quadLayout), layout);
-    await renderer.preparePipeline(first);
-    return renderer;
+  static async create(device: GPUDevice, formats: PictureFormats, first: ShaderVariant): Promise<TorusRenderer> {
+    const shader = assembleShader(RENDER_SHADER_PARTS);
+    const module = await compileShader(device, 'TorusRenderer.shader', shader);
+    const layouts = createPictureLayouts(device);
+    const pipelines = new TorusPipelines(device, formats, module, shader, layouts);
+    const [edges, upscale] = await Promise.all([
+      EdgePass.create(device),
+      UpscalePass.create(device, formats.srgb),
+      pipelines.prepare(first),
+    ]);
+    return new TorusRenderer(device, formats, layouts, pipelines, edges, upscale);
   }
 
   /** Builds the pipelines of `variant` once; frames can use them when this resolves. */
@@ -83,93 +82,157 @@ export class TorusRenderer {
     return this.pipelines.get(variant) !== undefined;
   }
 
-  /** Distance target and edge list for anti-aliased pictures of this size. */
-  createTargets(width: number, height: number): AntialiasTargets {
-    return this.edges.createTargets(width, height);
-  }
-
   /** Makes the bind group for `texture` and `filter` ahead of the frames that show them. */
   prepareTexture(texture: GPUTexture, filter: Filter): void {
     this.bindGroup(texture, filter);
   }
 
   /**
-   * The passes of `plan`: the target cleared to the miss colour (unless `keep`), rays traced
-   * inside `plan.rect` ∩ `within`; with anti-aliasing, edges marked and traced again.
+   * Makes the targets of canvas-size frames ahead of them: with `scaled`, also the picture the
+   * animation loop traces into below full scale, so that no frame makes one.
+   */
+  prepareTargets(width: number, height: number, options: { scaled: boolean; antialias: boolean }): void {
+    const targets = this.targetsFor(width, height);
+    if (options.scaled) targets.scaled();
+    if (options.antialias) targets.antialias();
+  }
+
+  /** Frees the targets of every size (they are made again on the next frame). */
+  releaseTargets(): void {
+    for (const targets of this.targets.values()) targets.destroy();
+    this.targets.clear();
+  }
+
+  /**
+   * The passes of `plan` into `output` (a texture with the picture formats): cleared to the miss
+   * colour, rays traced inside the plan's rectangle, undecided pixels refined, edges supersampled
+   * with anti-aliasing, and a scaled plan stretched over the output.
    */
   encode(
     encoder: GPUCommandEncoder,
-    target: GPUTextureView,
+    output: GPUTexture,
     plan: FramePlan,
-    texture: GPUTexture,
+    pattern: GPUTexture,
     options: EncodeOptions = {},
   ): void {
     const pipelines = this.pipelines.get(plan.variant);
     if (!pipelines) throw new Error('TorusRenderer: the pipelines of this frame are not ready');
-    const targets = plan.variant.aa ? options.targets : undefined;
-    if (plan.variant.aa && !targets)
-      throw new Error('TorusRenderer: anti-aliasing needs its distance target and edge list');
-    writeFrameUniforms(this.uniformData, plan.values);
+    const area = options.area ?? { x: 0, y: 0, width: plan.size.width, height: plan.size.height };
+    const scaled = plan.scale < 1;
+    const targets = this.targetsFor(output.width, output.height);
+    writeFrameUniforms(this.uniformData, {
+      ...plan.values,
+      pixelOrigin: [area.x, area.y],
+      targetSize: [area.width, area.height],
+    });
     this.device.queue.writeBuffer(this.uniformBuffer, 0, this.uniformData);
-    const box = options.within ? intersect(plan.rect, options.within) : plan.rect;
-    const traced = box.width > 0 && box.height > 0;
-    const timestamps = options.timestampWrites;
-    const [r, g, b, a] = plan.clear;
-    const colour: GPURenderPassColorAttachment = {
-      view: target,
-      loadOp: options.keep ? 'load' : 'clear',
-      storeOp: 'store',
-      clearValue: { r, g, b, a },
-    };
-    const distance: GPURenderPassColorAttachment[] = targets
-      ? [
-          {
-            view: targets.distanceView,
-            loadOp: options.keep ? 'load' : 'clear',
-            storeOp: 'store',
-            clearValue: { r: -1, g: 0, b: 0, a: 0 },
-          },
-        ]
-      : [];
-    const group = this.bindGroup(texture, plan.filter);
-    const supersampling =
-      traced && targets && pipelines.supersampled ? { targets, pipeline: pipelines.supersampled } : null;
-    const primary = encoder.beginRenderPass({
-      label: 'TorusRenderer.primary',
-      colorAttachments: [colour, ...distance],
-      ...(timestamps
+    const box = shift(intersect(plan.rect, area), -area.x, -area.y);
+    const antialiased = pipelines.supersample !== null;
+    targets.prepare(box, antialiased);
+
+    const picture = scaled
+      ? targets.prepareUpscale(area, output).view
+      : output.createView({ format: pipelines.format });
+    const distance = antialiased ? targets.antialias().distanceView : null;
+    const group = this.bindGroup(pattern, plan.filter);
+    const timestamps = options.timestamps;
+    const stamps = (first: boolean, last: boolean): Pick<GPURenderPassDescriptor, 'timestampWrites'> =>
+      timestamps && (first || last)
         ? {
             timestampWrites: {
               querySet: timestamps.querySet,
-              beginningOfPassWriteIndex: timestamps.beginningOfPassWriteIndex,
-              ...(supersampling ? {} : { endOfPassWriteIndex: timestamps.endOfPassWriteIndex }),
+              ...(first ? { beginningOfPassWriteIndex: timestamps.beginIndex } : {}),
+              ...(last ? { endOfPassWriteIndex: timestamps.endIndex } : {}),
             },
           }
-        : {}),
+        : {};
+    const attachments = (load: boolean): GPURenderPassColorAttachment[] => {
+      const [r, g, b, a] = plan.clear;
+      const colour: GPURenderPassColorAttachment = load
+        ? { view: picture, loadOp: 'load', storeOp: 'store' }
+        : { view: picture, loadOp: 'clear', storeOp: 'store', clearValue: { r, g, b, a } };
+      if (!distance) return [colour];
+      return [
+        colour,
+        load
+          ? { view: distance, loadOp: 'load', storeOp: 'store' }
+          : { view: distance, loadOp: 'clear', storeOp: 'store', clearValue: { r: -1, g: 0, b: 0, a: 0 } },
+      ];
+    };
+    const viewport = (pass: GPURenderPassEncoder) => pass.setViewport(0, 0, area.width, area.height, 0, 1);
+
+    const primary = encoder.beginRenderPass({
+      label: 'TorusRenderer.primary',
+      colorAttachments: attachments(false),
+      ...stamps(true, false),
     });
-    if (traced) {
+    if (box.width > 0 && box.height > 0) {
+      viewport(primary);
       primary.setPipeline(pipelines.primary);
       primary.setBindGroup(0, group);
+      primary.setBindGroup(1, targets.primaryGroup);
       primary.setScissorRect(box.x, box.y, box.width, box.height);
       primary.draw(3);
     }
     primary.end();
-    if (!supersampling) return;
-    const { targets: edgeTargets, pipeline } = supersampling;
-    edgeTargets.prepare(box);
-    this.edges.encode(encoder, edgeTargets, box);
-    const supersampled = encoder.beginRenderPass({
-      label: 'TorusRenderer.supersampled',
-      colorAttachments: [{ view: target, loadOp: 'load', storeOp: 'store' }],
-      ...(timestamps
-        ? { timestampWrites: { querySet: timestamps.querySet, endOfPassWriteIndex: timestamps.endOfPassWriteIndex } }
-        : {}),
+
+    const refine = encoder.beginRenderPass({
+      label: 'TorusRenderer.refine',
+      colorAttachments: attachments(true),
+      ...stamps(false, !antialiased && !scaled),
     });
-    supersampled.setPipeline(pipeline);
-    supersampled.setBindGroup(0, group);
-    supersampled.setBindGroup(1, edgeTargets.quadGroup);
-    supersampled.drawIndirect(edgeTargets.list, 0);
-    supersampled.end();
+    viewport(refine);
+    refine.setPipeline(pipelines.refine);
+    refine.setBindGroup(0, group);
+    refine.setBindGroup(1, targets.refineGroup);
+    refine.drawIndirect(targets.refineList, 0);
+    refine.end();
+
+    if (pipelines.supersample) {
+      const aa = targets.antialias();
+      this.edges.encode(encoder, aa, box);
+      const supersample = encoder.beginRenderPass({
+        label: 'TorusRenderer.supersample',
+        colorAttachments: [{ view: picture, loadOp: 'load', storeOp: 'store' }],
+        ...stamps(false, !scaled),
+      });
+      viewport(supersample);
+      supersample.setPipeline(pipelines.supersample);
+      supersample.setBindGroup(0, group);
+      supersample.setBindGroup(1, aa.supersampleGroup);
+      supersample.drawIndirect(aa.edgeList, 0);
+      supersample.end();
+    }
+
+    if (scaled) {
+      const stampsLast = stamps(false, true).timestampWrites;
+      this.upscale.encode(encoder, targets.scaled(), output.createView({ format: this.formats.srgb }), stampsLast);
+    }
+  }
+
+  /** The targets of `width`×`height` pictures, made once and kept for the last few sizes. */
+  private targetsFor(width: number, height: number): RenderTargets {
+    const key = `${width}x${height}`;
+    let targets = this.targets.get(key);
+    if (targets) {
+      this.targets.delete(key);
+    } else {
+      targets = new RenderTargets(
+        this.device,
+        width,
+        height,
+        this.targetLayouts,
+        this.formats.plain,
+        this.formats.srgb,
+      );
+      while (this.targets.size >= KEPT_TARGET_SIZES) {
+        const [oldest, old] = this.targets.entries().next().value as [string, RenderTargets];
+        old.destroy();
+        this.targets.delete(oldest);
+      }
+    }
+    this.targets.set(key, targets);
+    return targets;
   }
 
   /** Created when a texture is first shown with a filter, then reused. */
@@ -183,7 +246,7 @@ export class TorusRenderer {
     if (!group) {
       group = this.device.createBindGroup({
         label: `TorusRenderer.bindGroup(${texture.label}, ${filter})`,
-        layout: this.layout,
+        layout: this.layouts.shared,
         entries: [
           { binding: 0, resource: { buffer: this.uniformBuffer } },
           { binding: 1, resource: texture.createView() },
@@ -198,36 +261,19 @@ export class TorusRenderer {
 
 /**
  * One sampler per filter mode, all with repeat addressing so the whole-number repeats tile:
- * `nearest` (the seed's) and `linear` read level 0 only; `trilinear` blends mip levels;
- * `anisotropic` adds up to 16 samples along the footprint's long axis.
+ * `nearest` (the seed's; the shader reads texels directly and the sampler goes unused) and
+ * `linear` read level 0 only; `trilinear` blends mip levels; `anisotropic` adds up to 16 samples
+ * along the footprint's long axis.
  */
 function createSamplers(device: GPUDevice): Record<Filter, GPUSampler> {
   const base: GPUSamplerDescriptor = { addressModeU: 'repeat', addressModeV: 'repeat' };
+  const sampler = (filter: Filter, descriptor: GPUSamplerDescriptor) =>
+    device.createSampler({ ...base, ...descriptor, label: `TorusRenderer.sampler(${filter})` });
   return {
-    nearest: device.createSampler({
-      ...base,
-      label: 'TorusRenderer.sampler(nearest)',
-      magFilter: 'nearest',
-      minFilter: 'nearest',
-      lodMaxClamp: 0,
-    }),
-    linear: device.createSampler({
-      ...base,
-      label: 'TorusRenderer.sampler(linear)',
-      magFilter: 'linear',
-      minFilter: 'linear',
-      lodMaxClamp: 0,
-    }),
-    trilinear: device.createSampler({
-      ...base,
-      label: 'TorusRenderer.sampler(trilinear)',
-      magFilter: 'linear',
-      minFilter: 'linear',
-      mipmapFilter: 'linear',
-    }),
-    anisotropic: device.createSampler({
-      ...base,
-      label: 'TorusRenderer.sampler(anisotropic)',
+    nearest: sampler('nearest', { magFilter: 'nearest', minFilter: 'nearest', lodMaxClamp: 0 }),
+    linear: sampler('linear', { magFilter: 'linear', minFilter: 'linear', lodMaxClamp: 0 }),
+    trilinear: sampler('trilinear', { magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear' }),
+    anisotropic: sampler('anisotropic', {
       magFilter: 'linear',
       minFilter: 'linear',
       mipmapFilter: 'linear',
@@ -245,4 +291,8 @@ function intersect(a: PixelRect, b: PixelRect): PixelRect {
     width: Math.max(0, Math.min(a.x + a.width, b.x + b.width) - x),
     height: Math.max(0, Math.min(a.y + a.height, b.y + b.height) - y),
   };
+}
+
+function shift(rect: PixelRect, dx: number, dy: number): PixelRect {
+  return { ...rect, x: rect.x + dx, y: rect.y + dy };
 }

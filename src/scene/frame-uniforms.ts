@@ -24,7 +24,8 @@ export const FRAME_FIELDS = {
   textureRepeat: { offset: 160, type: 'vec2f' },
   viewportSize: { offset: 168, type: 'vec2f' },
   background: { offset: 176, type: 'vec3f' },
-  backgroundLinear: { offset: 192, type: 'vec3f' },
+  pixelOrigin: { offset: 192, type: 'vec2f' },
+  targetSize: { offset: 200, type: 'vec2f' },
 } as const satisfies Record<string, { offset: number; type: FieldType }>;
 
 export const FRAME_SIZE = 208;

@@ -1,12 +1,12 @@
 // Everything one frame's uniforms hold, derived in double precision from the scene state, the
-// animated time and the drawing-buffer size.
+// animated time, the drawing-buffer size and the render scale (the animation loop may trace a
+// smaller picture of the same view and stretch it over the canvas).
 
 import { apply, transpose, worldFromObject, type Mat3 } from '../math/rotation';
 import { fromAzimuthElevation, type Vec3 } from '../math/vec3';
 import { cameraBasis, fittedEye, traceFrame, type CameraBasis } from './camera';
 import type { FrameValues } from './frame-uniforms';
 import { ALBEDO, AMBIENT, BACKGROUND, textureRepeat } from './look';
-import { encodeSrgbColour } from './colour';
 import { torusScreenRect, type PixelRect } from './screen-bound';
 import { shaderVariant, type ShaderVariant } from './shader-variant';
 import { DEFAULT_VIEW_DIRECTION, poseAt, type Filter, type SceneState } from './state';
@@ -19,20 +19,37 @@ export function resolveEye(state: SceneState, aspect: number): Vec3 {
   );
 }
 
-/** One frame of the torus pass: its uniforms, shader variant, traced rectangle and clear colour. */
+/** One frame of the torus picture: its uniforms, shader variant, traced size and rectangle. */
 export interface FramePlan {
   readonly values: FrameValues;
   readonly variant: ShaderVariant;
-  /** Pixels that can show the torus; the rest are cleared to `clear`. */
+  /** The picture traced: the drawing buffer, or a scaled copy of its view to be stretched over it. */
+  readonly size: { readonly width: number; readonly height: number };
+  /** Below 1: `size` is the drawing buffer scaled by this, upscaled afterwards. */
+  readonly scale: number;
+  /** Pixels of `size` that can show the torus; the rest are cleared to `clear`. */
   readonly rect: PixelRect;
-  /** What a miss writes in this view (RGBA, as stored). */
+  /** What a miss writes in this view (RGBA; linear light in the shaded view, else as stored). */
   readonly clear: readonly [number, number, number, number];
   readonly filter: Filter;
 }
 
-export function framePlan(state: SceneState, seconds: number, width: number, height: number): FramePlan {
-  const view = frameView(state, seconds, width / height);
-  const values = valuesOf(state, view, width, height);
+/** The traced size of a `width`×`height` drawing buffer at render scale `scale` (at least 1×1). */
+export function scaledSize(width: number, height: number, scale: number): { width: number; height: number } {
+  if (scale >= 1) return { width, height };
+  return { width: Math.max(1, Math.round(width * scale)), height: Math.max(1, Math.round(height * scale)) };
+}
+
+export function framePlan(
+  state: SceneState,
+  seconds: number,
+  canvasWidth: number,
+  canvasHeight: number,
+  scale = 1,
+): FramePlan {
+  const view = frameView(state, seconds, canvasWidth / canvasHeight);
+  const { width, height } = scaledSize(canvasWidth, canvasHeight, scale);
+  const values = valuesOf(state, view, width, height, canvasWidth / canvasHeight);
   // The baseline is traced as published, over the whole frame, so that its misses count too.
   const rect =
     state.solver === 'classic'
@@ -47,14 +64,22 @@ export function framePlan(state: SceneState, seconds: number, width: number, hei
           width,
           height,
         );
-  return { values, variant: shaderVariant(state), rect, clear: missColour(state), filter: state.filter };
+  return {
+    values,
+    variant: shaderVariant(state),
+    size: { width, height },
+    scale: Math.min(1, scale),
+    rect,
+    clear: missColour(state),
+    filter: state.filter,
+  };
 }
 
-/** The stored colour of a pixel whose ray misses, per view (see the scene contract). */
+/** What a pixel whose ray misses shows, per view: linear light when shaded, else as stored. */
 export function missColour(state: SceneState): [number, number, number, number] {
   switch (state.view) {
     case 'shaded':
-      return [...encodeSrgbColour(BACKGROUND), 1];
+      return [...BACKGROUND, 1];
     case 'uv':
       return [0, 0, 1, 1];
     default:
@@ -63,7 +88,7 @@ export function missColour(state: SceneState): [number, number, number, number] 
 }
 
 export function frameValues(state: SceneState, seconds: number, width: number, height: number): FrameValues {
-  return valuesOf(state, frameView(state, seconds, width / height), width, height);
+  return valuesOf(state, frameView(state, seconds, width / height), width, height, width / height);
 }
 
 /** The camera and the torus's pose of one frame, shared by its uniforms and its screen bound. */
@@ -85,9 +110,9 @@ function frameView(state: SceneState, seconds: number, aspect: number): FrameVie
   };
 }
 
-function valuesOf(state: SceneState, view: FrameView, width: number, height: number): FrameValues {
+function valuesOf(state: SceneState, view: FrameView, width: number, height: number, aspect: number): FrameValues {
   const pose3 = view.worldFromObject;
-  const trace = traceFrame(view.basis, view.eye, pose3, state.majorRadius, state.fov, width / height);
+  const trace = traceFrame(view.basis, view.eye, pose3, state.majorRadius, state.fov, aspect);
   const light = fromAzimuthElevation(view.light[0], view.light[1]);
   const lightInObject = state.lightFrame === 'object' ? light : apply(transpose(pose3), light);
   return {
@@ -107,7 +132,8 @@ function valuesOf(state: SceneState, view: FrameView, width: number, height: num
     worldFromObject: pose3,
     textureRepeat: textureRepeat(state.majorRadius, state.minorRadius),
     viewportSize: [width, height],
-    background: encodeSrgbColour(BACKGROUND),
-    backgroundLinear: BACKGROUND,
+    background: BACKGROUND,
+    pixelOrigin: [0, 0],
+    targetSize: [width, height],
   };
 }

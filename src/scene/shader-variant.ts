@@ -1,27 +1,31 @@
-// Which specialisation of the torus shader a state needs. The view, the texture switch and the
-// solver are pipeline-overridable constants, so each pipeline holds only the code it runs (a
+// Which specialisation of the torus shader a state needs. The view, the features, the filter and
+// the solver are pipeline-overridable constants, so each pipeline holds only the code it runs (a
 // software rasteriser executes every block of a shader, taken or not).
 
-import { FACTORED_FIELD_BELOW } from '../math/torus-intersect';
+import { FACTORED_FIELD_BELOW, SOLVER_CONSTANTS } from './solver-constants';
 import { VIEWS, type SceneState, type Solver, type View } from './state';
 
 export interface ShaderVariant {
   readonly solver: Solver;
   readonly view: View;
   readonly textured: boolean;
+  /** The nearest filter: texels are read directly, with no sampler and no gradients. */
+  readonly nearestTexels: boolean;
   readonly specular: boolean;
   readonly shadows: boolean;
   /** Edge pixels traced again with 16 rays (shaded and mask views only). */
   readonly aa: boolean;
-  /** Thin tube: evaluate F in its factored form (see shaders/torus-intersect.wgsl). */
+  /** Thin tube: evaluate F in its factored form (see shaders/torus-quartic.wgsl). */
   readonly factoredField: boolean;
 }
 
 export function shaderVariant(state: SceneState): ShaderVariant {
+  const textured = state.texture && state.view === 'shaded';
   return {
     solver: state.solver,
     view: state.view,
-    textured: state.texture && state.view === 'shaded',
+    textured,
+    nearestTexels: textured && state.filter === 'nearest',
     specular: state.specular && state.view === 'shaded',
     shadows: state.shadows && state.view === 'shaded',
     aa: state.aa && (state.view === 'shaded' || state.view === 'mask'),
@@ -29,17 +33,30 @@ export function shaderVariant(state: SceneState): ShaderVariant {
   };
 }
 
-export function variantKey(variant: ShaderVariant): string {
-  const on = (flag: boolean, name: string) => (flag ? `+${name}` : '');
-  return `${variant.solver}/${variant.view}${on(variant.textured, 'texture')}${on(variant.specular, 'specular')}${on(variant.shadows, 'shadows')}${on(variant.aa, 'aa')}/${variant.factoredField ? 'factored' : 'quartic'}`;
+/** The same variant without anti-aliasing: what the animation loop draws while it defers it. */
+export function withoutAntialiasing(variant: ShaderVariant): ShaderVariant {
+  return { ...variant, aa: false };
 }
 
-/** Values of the `override` declarations in shaders/render.wgsl and torus-intersect.wgsl. */
+export function variantKey(variant: ShaderVariant): string {
+  const on = (flag: boolean, name: string) => (flag ? `+${name}` : '');
+  const features = [
+    on(variant.textured, variant.nearestTexels ? 'texels' : 'texture'),
+    on(variant.specular, 'specular'),
+    on(variant.shadows, 'shadows'),
+    on(variant.aa, 'aa'),
+  ].join('');
+  return `${variant.solver}/${variant.view}${features}/${variant.factoredField ? 'factored' : 'quartic'}`;
+}
+
+/** Values of the `override` declarations of the torus picture's shaders. */
 export function overrideConstants(variant: ShaderVariant): Record<string, number> {
   return {
+    ...SOLVER_CONSTANTS,
     CLASSIC_SOLVER: variant.solver === 'classic' ? 1 : 0,
     VIEW: VIEWS.indexOf(variant.view),
     TEXTURED: variant.textured ? 1 : 0,
+    NEAREST_TEXELS: variant.nearestTexels ? 1 : 0,
     SPECULAR: variant.specular ? 1 : 0,
     SHADOWS: variant.shadows ? 1 : 0,
     FACTORED_FIELD: variant.factoredField ? 1 : 0,

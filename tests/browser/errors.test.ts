@@ -98,7 +98,7 @@ describe('with WebGPU', () => {
     });
     const broken = read('shading.wgsl');
     const lines = broken.code.split('\n');
-    const line = lines.findIndex((l) => l.includes('fn encodeSrgb'));
+    const line = lines.findIndex((l) => l.includes('fn shadeDiffuse'));
     lines.splice(line + 1, 0, '  let oops = undefinedThing * 2.0;');
     const parts = [read('bindings.wgsl'), read('fullscreen.wgsl'), { file: broken.file, code: lines.join('\n') }];
     const errors = await app.page.evaluate((p) => window.torusApp.debug.shaderErrors(p), parts);

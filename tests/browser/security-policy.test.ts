@@ -116,7 +116,7 @@ describe('content security policy', () => {
         await api.frame();
       }
       await api.pixels();
-      await api.debug.floorFrame();
+      await api.debug.peerFrame();
     });
     await page.click('#texture');
     await page.select('#pattern', 'waves');

@@ -5,21 +5,29 @@ import { readdirSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
   EDGE_SHADER_PARTS,
-  FLOOR_SHADER_PARTS,
   MIPMAP_SHADER_PARTS,
+  PEER_SHADER_PARTS,
   RENDER_SHADER_PARTS,
   SOLVER_BENCH_SHADER_PARTS,
+  UPSCALE_SHADER_PARTS,
   assembleShader,
   describeCompilation,
+  pipelineConstants,
 } from '../../../src/gpu/shader-source';
+import { MARCH_STEPS } from '../../../src/scene/solver-constants';
 
 const PROGRAMS = [
   RENDER_SHADER_PARTS,
-  FLOOR_SHADER_PARTS,
   SOLVER_BENCH_SHADER_PARTS,
   MIPMAP_SHADER_PARTS,
   EDGE_SHADER_PARTS,
+  UPSCALE_SHADER_PARTS,
+  PEER_SHADER_PARTS,
 ];
+
+/** `@group(g) @binding(b)` declarations of a part, as [g, b] pairs. */
+const bindingsOf = (code: string) =>
+  [...code.matchAll(/@group\((\d+)\)\s*@binding\((\d+)\)/g)].map((m) => [Number(m[1]), Number(m[2])] as const);
 
 describe('assembleShader', () => {
   const shader = assembleShader([
@@ -56,10 +64,41 @@ describe('assembleShader', () => {
     expect([...used].sort()).toEqual(files.map((f) => `shaders/${f}`).sort());
   });
 
-  it('declares every binding in bindings.wgsl only', () => {
-    for (const part of PROGRAMS.flat()) {
-      if (part.file === 'shaders/bindings.wgsl') continue;
-      expect(part.code, part.file).not.toMatch(/@(group|binding)\(/);
+  it('declares the shared group 0 in bindings.wgsl alone wherever a program includes it', () => {
+    for (const program of PROGRAMS) {
+      if (!program.some((p) => p.file === 'shaders/bindings.wgsl')) continue;
+      for (const part of program) {
+        if (part.file === 'shaders/bindings.wgsl') continue;
+        expect(
+          bindingsOf(part.code).filter(([group]) => group === 0),
+          part.file,
+        ).toEqual([]);
+      }
     }
+  });
+
+  it('gives each pass of the picture its own binding numbers in group 1', () => {
+    const group1 = RENDER_SHADER_PARTS.flatMap((p) =>
+      bindingsOf(p.code)
+        .filter(([group]) => group === 1)
+        .map(([, b]) => b),
+    );
+    expect(group1.length).toBeGreaterThan(0);
+    expect(new Set(group1).size).toBe(group1.length);
+  });
+
+  it('finds the override declarations, and passes a pipeline only the constants its module declares', () => {
+    const declaring = assembleShader([
+      { file: 'a.wgsl', code: 'override A: f32 = 1.0;\nconst B = 2;\noverride C: bool = true;\n' },
+    ]);
+    expect([...declaring.overrides].sort()).toEqual(['A', 'C']);
+    expect(pipelineConstants(declaring, { A: 1, B: 2, C: 0 })).toEqual({ A: 1, C: 0 });
+  });
+});
+
+describe('the straight-line march', () => {
+  it('takes the MARCH_STEPS steps that the CPU twin takes', () => {
+    const march = SOLVER_BENCH_SHADER_PARTS.find((p) => p.file === 'shaders/torus-march.wgsl');
+    expect(march?.code.match(/= marchStep\(/g)?.length).toBe(MARCH_STEPS);
   });
 });

@@ -3,14 +3,14 @@
 
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { overrideConstants } from '../../../src/scene/shader-variant';
+import { RENDER_SHADER_PARTS, assembleShader } from '../../../src/gpu/shader-source';
+import { overrideConstants, shaderVariant } from '../../../src/scene/shader-variant';
 import { FRAME_FIELDS, FRAME_SIZE, writeFrameUniforms, type FrameValues } from '../../../src/scene/frame-uniforms';
-import { VIEWS } from '../../../src/scene/state';
+import { DEFAULT_STATE, VIEWS } from '../../../src/scene/state';
 import { wgslConstants, wgslStructLayout } from '../../support/wgsl-struct';
 
 const bindings = readFileSync(new URL('../../../shaders/bindings.wgsl', import.meta.url), 'utf8');
-const render = readFileSync(new URL('../../../shaders/render.wgsl', import.meta.url), 'utf8');
-const intersect = readFileSync(new URL('../../../shaders/torus-intersect.wgsl', import.meta.url), 'utf8');
+const picture = readFileSync(new URL('../../../shaders/picture.wgsl', import.meta.url), 'utf8');
 
 describe('Frame uniform layout', () => {
   it('matches the WGSL struct field by field', () => {
@@ -59,21 +59,13 @@ describe('Frame uniform layout', () => {
 
 describe('enumerations shared with WGSL', () => {
   it('VIEW_* constants follow the order of VIEWS', () => {
-    const constants = wgslConstants(render, 'VIEW_');
+    const constants = wgslConstants(picture, 'VIEW_');
     expect([...constants.entries()]).toEqual(VIEWS.map((view, index) => [`VIEW_${view.toUpperCase()}`, index]));
   });
 
-  it('sets exactly the override constants that the render shader declares', () => {
-    const declared = [...`${render}\n${intersect}`.matchAll(/^override\s+(\w+)\s*:/gm)].map((m) => m[1]).sort();
-    const variant = {
-      solver: 'robust',
-      view: 'shaded',
-      textured: true,
-      specular: true,
-      shadows: true,
-      aa: true,
-      factoredField: false,
-    } as const;
+  it('sets exactly the override constants that the picture shader declares', () => {
+    const declared = [...assembleShader(RENDER_SHADER_PARTS).overrides].sort();
+    const variant = shaderVariant({ ...DEFAULT_STATE, aa: true });
     expect(Object.keys(overrideConstants(variant)).sort()).toEqual(declared);
   });
 });

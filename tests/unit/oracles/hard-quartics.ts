@@ -2,7 +2,7 @@
 // Table 1 (cases 1–24, after Flocke and Strobach) and cases 25–26 from its later remarks, as listed
 // in ../shared/solver-notes.md. Monic: x⁴ + a3x³ + a2x² + a1x + a0.
 
-import type { MonicQuartic } from '../../../src/math/quartic-roots';
+import type { MonicQuartic } from '../../oracles/quartic-roots';
 
 export interface HardQuartic {
   readonly id: number;

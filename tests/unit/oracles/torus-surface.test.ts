@@ -2,10 +2,9 @@
 // and u, v follow the contract's fract(angle / 2π) with no jump other than the wrap.
 
 import { describe, expect, it } from 'vitest';
-import { FLOAT32, FLOAT64 } from '../../../src/math/arithmetic';
-import { torusAngles, torusPoint, torusUv, torusUvChange } from '../../../src/math/torus-angles';
+import { FLOAT32, FLOAT64 } from '../../oracles/arithmetic';
+import { torusAngles, torusNormal, torusPoint, torusUv, torusUvChange } from '../../oracles/torus-surface';
 import { referenceNormal } from '../../oracles/reference-tracer';
-import { torusNormal } from '../../../src/math/torus-intersect';
 import { angleDegrees } from '../../../src/math/vec3';
 import { logUniform, seededRandom, uniform } from '../../support/random';
 

@@ -1,11 +1,16 @@
-// The CPU twin of the shader's intersection against the float64 sphere-traced reference:
-// properties over seeded random camera rays (distance 1.2 to 2000 radii, r/R 0.002 to 0.95),
-// in double precision and in float32 emulation, plus named cases with known answers.
+// The CPU twins of the shader's solver against the float64 sphere-traced reference: properties
+// over seeded random camera rays (distance 1.2 to 2000 radii, r/R 0.002 to 0.95), in double
+// precision and in float32 emulation, plus named cases with known answers. The full search is
+// exact on its own; the straight-line march, wherever it claims to have decided, agrees with it,
+// and the two together (the march, else the search) are exact.
 
 import { describe, expect, it } from 'vitest';
-import { FLOAT32, FLOAT64, type Arithmetic } from '../../../src/math/arithmetic';
+import { FLOAT32, FLOAT64, type Arithmetic } from '../../oracles/arithmetic';
 import { referenceNormal, sphereTrace, AMBIGUITY_RADIUS_CHANGE } from '../../oracles/reference-tracer';
-import { hitPoint, intersectTorus, primaryRay, rayFromPoint, torusNormal } from '../../../src/math/torus-intersect';
+import { marchTorus } from '../../oracles/torus-march';
+import { primaryRay, rayFromPoint, type TorusHit, type TraceRay } from '../../oracles/torus-quartic';
+import { searchTorus } from '../../oracles/torus-search';
+import { hitPoint, torusNormal } from '../../oracles/torus-surface';
 import { angleDegrees, normalize, sub, type Vec3 } from '../../../src/math/vec3';
 import { cameraBasis, primaryRayDir, traceFrame } from '../../../src/scene/camera';
 import { logUniform, seededRandom, uniform, unitVector, type Random } from '../../support/random';
@@ -61,12 +66,20 @@ function randomCase(random: Random): Case {
   return { eye, target, fov, rho, pixel: [Math.floor(random() * VIEWPORT[0]), Math.floor(random() * VIEWPORT[1])] };
 }
 
-/** The twin's answer, built from float32-rounded uniforms as the shader would see them. */
-function traceTwin(c: Case, A: Arithmetic) {
+/** How a twin finds the hit: the search alone, or the march with the search where it is undecided. */
+type Solve = (ray: TraceRay, rho: number, A: Arithmetic) => TorusHit & { iterations?: number };
+const search: Solve = (ray, rho, A) => searchTorus(ray, rho, A);
+const marchThenSearch: Solve = (ray, rho, A) => {
+  const march = marchTorus(ray, rho, A);
+  return march.certain ? { ...march, iterations: 0 } : searchTorus(ray, rho, A);
+};
+
+/** The twin's ray, built from float32-rounded uniforms as the shader would see them. */
+function twinRay(c: Case, A: Arithmetic): TraceRay {
   const basis = cameraBasis(c.eye, c.target);
   const frame = traceFrame(basis, c.eye, IDENTITY, 1, c.fov, VIEWPORT[0] / VIEWPORT[1]);
   const f = (v: Vec3): Vec3 => v.map(A.round) as unknown as Vec3;
-  const ray = primaryRay(
+  return primaryRay(
     [c.pixel[0] + 0.5, c.pixel[1] + 0.5],
     VIEWPORT,
     [A.round(frame.tanHalfFovX), A.round(frame.tanHalfFovY)],
@@ -76,8 +89,17 @@ function traceTwin(c: Case, A: Arithmetic) {
     f(frame.centreInCamera),
     A,
   );
-  const hit = intersectTorus(ray, A.round(c.rho), A);
-  return { ...hit, normal: hit.found ? torusNormal(hitPoint(ray, hit.t, A), A) : null, distance: hit.t - ray.tMin };
+}
+
+function traceTwin(c: Case, A: Arithmetic, solve: Solve) {
+  const ray = twinRay(c, A);
+  const hit = solve(ray, A.round(c.rho), A);
+  return {
+    ...hit,
+    iterations: hit.iterations ?? 0,
+    normal: hit.found ? torusNormal(hitPoint(ray, hit.t, A), A) : null,
+    distance: hit.t - ray.tMin,
+  };
 }
 
 function traceReference(c: Case) {
@@ -93,7 +115,7 @@ function traceReference(c: Case) {
   return { t, ambiguous, normal };
 }
 
-function wrongRays(A: Arithmetic, seed: number, count: number) {
+function wrongRays(A: Arithmetic, seed: number, count: number, solve: Solve) {
   const random = seededRandom(seed);
   const wrong: string[] = [];
   let hits = 0;
@@ -105,7 +127,7 @@ function wrongRays(A: Arithmetic, seed: number, count: number) {
     const reference = traceReference(c);
     if (reference.ambiguous) continue;
     decided++;
-    const twin = traceTwin(c, A);
+    const twin = traceTwin(c, A, solve);
     maxIterations = Math.max(maxIterations, twin.iterations);
     totalIterations += twin.iterations;
     const label = `case ${k} (seed ${seed}): ${JSON.stringify(c)}`;
@@ -127,22 +149,58 @@ function wrongRays(A: Arithmetic, seed: number, count: number) {
   return { wrong, hits, decided, maxIterations };
 }
 
-describe('intersectTorus twin against the float64 reference', () => {
+describe('searchTorus twin against the float64 reference', () => {
   it('is exact in double precision on 20000 random camera rays', () => {
-    const result = wrongRays(FLOAT64, 1, 20000);
+    const result = wrongRays(FLOAT64, 1, 20000, search);
     expect(result.wrong).toEqual([]);
     expect(result.hits).toBeGreaterThan(3000);
   });
 
   it('is exact in float32 emulation on 20000 random camera rays', () => {
-    const result = wrongRays(FLOAT32, 2, 20000);
+    const result = wrongRays(FLOAT32, 2, 20000, search);
     expect(result.wrong).toEqual([]);
     expect(result.hits).toBeGreaterThan(3000);
     expect(result.maxIterations).toBeLessThanOrEqual(48);
   });
 });
 
-describe('intersectTorus named cases', () => {
+describe('marchTorus twin', () => {
+  for (const A of [FLOAT64, FLOAT32]) {
+    it(`agrees with the full search wherever it has decided, ${A.bits}-bit, 20000 random camera rays`, () => {
+      const random = seededRandom(3);
+      const disagree: string[] = [];
+      let undecided = 0;
+      for (let k = 0; k < 20000; k++) {
+        const c = randomCase(random);
+        const ray = twinRay(c, A);
+        const rho = A.round(c.rho);
+        const march = marchTorus(ray, rho, A);
+        if (!march.certain) {
+          undecided++;
+          continue;
+        }
+        const full = searchTorus(ray, rho, A);
+        const tolerance = 2 * (1e-4 * rho + 5e-7);
+        if (march.found !== full.found || (march.found && Math.abs(march.t - full.t) > tolerance)) {
+          disagree.push(
+            `case ${k}: march ${march.found ? march.t : 'miss'}, search ${full.found ? full.t : 'miss'} (${JSON.stringify(c)})`,
+          );
+        }
+      }
+      console.log(`${A.bits}-bit march: ${undecided} of 20000 random rays undecided (traced again by the full search)`);
+      expect(disagree.slice(0, 5)).toEqual([]);
+      expect(undecided, 'the march decides most rays').toBeLessThan(20000 * 0.2);
+    });
+
+    it(`with the full search where it is undecided, is exact, ${A.bits}-bit, 20000 random camera rays`, () => {
+      const result = wrongRays(A, 4 + A.bits, 20000, marchThenSearch);
+      expect(result.wrong).toEqual([]);
+      expect(result.hits).toBeGreaterThan(3000);
+    });
+  }
+});
+
+describe('solver named cases', () => {
   const rho = 0.25;
   const cases: { name: string; start: Vec3; dir: Vec3; rho: number; t: number | null }[] = [
     { name: 'from outside along -x through the outer equator', start: [5, 0, 0], dir: [-1, 0, 0], rho, t: 5 - 1.25 },
@@ -170,7 +228,7 @@ describe('intersectTorus named cases', () => {
     it(c.name, () => {
       for (const A of [FLOAT64, FLOAT32]) {
         const ray = rayFromPoint(c.start.map(A.round) as unknown as Vec3, c.dir.map(A.round) as unknown as Vec3, A);
-        const hit = intersectTorus(ray, A.round(c.rho), A);
+        const hit = marchThenSearch(ray, A.round(c.rho), A);
         const expected = c.t ?? sphereTrace(c.start, c.dir, c.rho).t;
         expect(hit.found, `${A.bits}-bit`).toBe(expected !== null);
         if (expected !== null) {

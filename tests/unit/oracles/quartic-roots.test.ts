@@ -6,8 +6,8 @@
 // test asks for no NaN and no crash, and states what comes out.
 
 import { describe, expect, it } from 'vitest';
-import { FLOAT32, FLOAT64, type Arithmetic } from '../../../src/math/arithmetic';
-import { quarticRoots } from '../../../src/math/quartic-roots';
+import { FLOAT32, FLOAT64, type Arithmetic } from '../../oracles/arithmetic';
+import { quarticRoots } from '../../oracles/quartic-roots';
 import { HARD_QUARTICS, type HardQuartic } from './hard-quartics';
 
 const FLOAT32_MAX = 3.4028234663852886e38;

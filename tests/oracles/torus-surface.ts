@@ -1,9 +1,24 @@
-// CPU twin of the texture angles in shaders/torus-surface.wgsl (R = 1 frame, axis +Y):
-// phi = atan2(z, x) around the axis, theta = atan2(y, s - 1) around the tube, s = |p.xz|;
-// u = fract(phi / 2π), v = fract(theta / 2π).
+// CPU twin of shaders/torus-surface.wgsl (R = 1 frame, axis +Y): the outward normal, and the
+// texture angles phi = atan2(z, x) around the axis, theta = atan2(y, s - 1) around the tube,
+// s = |p.xz|; u = fract(phi / 2π), v = fract(theta / 2π).
 
+import type { Vec3 } from '../../src/math/vec3';
 import { FLOAT32, type Arithmetic } from './arithmetic';
-import type { Vec3 } from './vec3';
+import { axpy, dot3, type TraceRay } from './torus-quartic';
+
+/** Outward unit normal at p (twin of torusNormal). */
+export function torusNormal(p: Vec3, A: Arithmetic = FLOAT32): Vec3 {
+  const s = A.sqrt(A.add(A.mul(p[0], p[0]), A.mul(p[2], p[2])));
+  const radial = A.div(A.sub(s, 1), s);
+  const n: Vec3 = [A.mul(p[0], radial), p[1], A.mul(p[2], radial)];
+  const length = A.sqrt(dot3(A, n, n));
+  return [A.div(n[0], length), A.div(n[1], length), A.div(n[2], length)];
+}
+
+/** The point at parameter t of a ray. */
+export function hitPoint(ray: TraceRay, t: number, A: Arithmetic = FLOAT32): Vec3 {
+  return axpy(A, t, ray.dir, ray.origin);
+}
 
 export function torusAngles(p: Vec3, A: Arithmetic = FLOAT32): [number, number] {
   const s = A.sqrt(A.add(A.mul(p[0], p[0]), A.mul(p[2], p[2])));

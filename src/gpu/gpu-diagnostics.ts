@@ -1,0 +1,59 @@
+// Benchmark and diagnostic passes, never part of a frame, each made on first use: the peer (the
+// plain classic-solver page's one pass), the solver alone in compute passes, and a shader check
+// that compiles WGSL as the app does.
+
+import type { FrameValues } from '../scene/frame-uniforms';
+import type { Solver } from '../scene/state';
+import type { FrameTimestamps } from './frame-timer';
+import type { GpuContext } from './gpu-context';
+import { PeerRenderer } from './peer-renderer';
+import { ShaderCompileError, assembleShader, compileShader, type ShaderPart } from './shader-source';
+import { SolverBench, type SolverBenchResult } from './solver-bench';
+import type { PictureFormats } from './torus-pipelines';
+
+type SubmitTimed = (
+  encode: (encoder: GPUCommandEncoder, output: GPUTexture, timestamps: FrameTimestamps | undefined) => void,
+) => Promise<{ milliseconds: number }>;
+
+export class GpuDiagnostics {
+  private peer: Promise<PeerRenderer> | null = null;
+  private solverBench: Promise<SolverBench> | null = null;
+
+  constructor(
+    private readonly context: GpuContext,
+    private readonly formats: PictureFormats,
+    private readonly submitTimed: SubmitTimed,
+  ) {}
+
+  /** The benchmark peer into the canvas, with the camera and light of `values`; its milliseconds. */
+  async peerFrame(values: FrameValues): Promise<number> {
+    this.peer ??= PeerRenderer.create(this.context.device, this.formats.plain);
+    const peer = await this.peer;
+    const frame = await this.submitTimed((encoder, output, timestamps) =>
+      peer.encode(encoder, output.createView(), values, timestamps),
+    );
+    return frame.milliseconds;
+  }
+
+  /** The solver alone for every pixel ray of `values`: its time and, if asked, each ray's result. */
+  async benchSolver(
+    values: FrameValues,
+    solver: Solver,
+    factoredField: boolean,
+    readResults = false,
+  ): Promise<SolverBenchResult> {
+    this.solverBench ??= SolverBench.create(this.context.device, this.context.timestamps);
+    return (await this.solverBench).run(values, solver, factoredField, readResults);
+  }
+
+  /** Compiles WGSL parts on this device; the errors as `file:line:column: ...`, none if it compiles. */
+  async shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]> {
+    try {
+      await compileShader(this.context.device, 'GpuDiagnostics.shaderCheck', assembleShader(parts));
+      return [];
+    } catch (error) {
+      if (error instanceof ShaderCompileError) return error.messages;
+      throw error;
+    }
+  }
+}

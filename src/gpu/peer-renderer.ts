@@ -1,0 +1,49 @@
+// The benchmark peer: the plain classic-solver page's one full-screen pass (shaders/peer.wgsl),
+// with its own uniforms, built once. The app's frames are reported as a ratio to it, measured in
+// the same page and interleaved.
+
+import { FRAME_SIZE, writeFrameUniforms, type FrameValues } from '../scene/frame-uniforms';
+import { passTimestamps, type FrameTimestamps } from './frame-timer';
+import { createFullscreenPipeline } from './fullscreen-pipeline';
+import { PEER_SHADER_PARTS, assembleShader, compileShader } from './shader-source';
+
+export class PeerRenderer {
+  private readonly uniformData = new ArrayBuffer(FRAME_SIZE);
+
+  private constructor(
+    private readonly device: GPUDevice,
+    private readonly pipeline: GPURenderPipeline,
+    private readonly uniforms: GPUBuffer,
+    private readonly group: GPUBindGroup,
+  ) {}
+
+  static async create(device: GPUDevice, format: GPUTextureFormat): Promise<PeerRenderer> {
+    const module = await compileShader(device, 'PeerRenderer.shader', assembleShader(PEER_SHADER_PARTS));
+    const pipeline = await createFullscreenPipeline(device, 'PeerRenderer.pipeline', module, 'peerMain', format);
+    const uniforms = device.createBuffer({
+      label: 'PeerRenderer.uniforms',
+      size: FRAME_SIZE,
+      usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST,
+    });
+    const group = device.createBindGroup({
+      label: 'PeerRenderer.bindGroup',
+      layout: pipeline.getBindGroupLayout(0),
+      entries: [{ binding: 0, resource: { buffer: uniforms } }],
+    });
+    return new PeerRenderer(device, pipeline, uniforms, group);
+  }
+
+  encode(encoder: GPUCommandEncoder, target: GPUTextureView, values: FrameValues, timestamps?: FrameTimestamps): void {
+    writeFrameUniforms(this.uniformData, values);
+    this.device.queue.writeBuffer(this.uniforms, 0, this.uniformData);
+    const pass = encoder.beginRenderPass({
+      label: 'PeerRenderer.pass',
+      colorAttachments: [{ view: target, loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
+      ...passTimestamps(timestamps),
+    });
+    pass.setPipeline(this.pipeline);
+    pass.setBindGroup(0, this.group);
+    pass.draw(3);
+    pass.end();
+  }
+}

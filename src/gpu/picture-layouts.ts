@@ -1,0 +1,52 @@
+// The bind-group and pipeline layouts of the torus picture's passes, made once per device: group 0
+// is shared (shaders/bindings.wgsl: frame uniforms, pattern texture, sampler); each render pass
+// has its own group 1, declared beside its entry points (primary.wgsl, refine.wgsl,
+// supersample.wgsl), with its own binding numbers, so all live in one module.
+
+export interface PictureLayouts {
+  readonly shared: GPUBindGroupLayout;
+  /** primary.wgsl: the refine list it appends to. */
+  readonly primaryList: GPUBindGroupLayout;
+  /** refine.wgsl: the refine list it draws. */
+  readonly refineList: GPUBindGroupLayout;
+  /** supersample.wgsl: the edge list it draws. */
+  readonly supersampleInputs: GPUBindGroupLayout;
+  readonly primary: GPUPipelineLayout;
+  readonly refine: GPUPipelineLayout;
+  readonly supersample: GPUPipelineLayout;
+}
+
+export function createPictureLayouts(device: GPUDevice): PictureLayouts {
+  const { VERTEX, FRAGMENT } = GPUShaderStage;
+  const shared = device.createBindGroupLayout({
+    label: 'PictureLayouts.shared',
+    entries: [
+      { binding: 0, visibility: VERTEX | FRAGMENT, buffer: { type: 'uniform' } },
+      { binding: 1, visibility: FRAGMENT, texture: { sampleType: 'float' } },
+      { binding: 2, visibility: FRAGMENT, sampler: { type: 'filtering' } },
+    ],
+  });
+  const primaryList = device.createBindGroupLayout({
+    label: 'PictureLayouts.primaryList',
+    entries: [{ binding: 0, visibility: FRAGMENT, buffer: { type: 'storage' } }],
+  });
+  const refineList = device.createBindGroupLayout({
+    label: 'PictureLayouts.refineList',
+    entries: [{ binding: 1, visibility: VERTEX, buffer: { type: 'read-only-storage' } }],
+  });
+  const supersampleInputs = device.createBindGroupLayout({
+    label: 'PictureLayouts.supersampleInputs',
+    entries: [{ binding: 2, visibility: VERTEX, buffer: { type: 'read-only-storage' } }],
+  });
+  const layout = (label: string, group1: GPUBindGroupLayout) =>
+    device.createPipelineLayout({ label: `PictureLayouts.${label}`, bindGroupLayouts: [shared, group1] });
+  return {
+    shared,
+    primaryList,
+    refineList,
+    supersampleInputs,
+    primary: layout('primary', primaryList),
+    refine: layout('refine', refineList),
+    supersample: layout('supersample', supersampleInputs),
+  };
+}
