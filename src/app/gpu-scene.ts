@@ -31,6 +31,15 @@ export type EncodePass = (
   targets: AntialiasTargets,
 ) => void;
 
+/** What an off-screen picture is rendered into and read back from; one per size, reusable. */
+export interface OffscreenTarget {
+  readonly texture: GPUTexture;
+  readonly view: GPUTextureView;
+  readonly readback: CanvasReadback;
+  readonly targets: AntialiasTargets;
+  destroy(): void;
+}
+
 /** Canvas sizes whose anti-aliasing targets are kept. */
 const KEPT_TARGET_SIZES = 4;
 
@@ -185,9 +194,33 @@ export class GpuScene {
     }
   }
 
+  /** A texture, readback and anti-aliasing targets for off-screen pictures of width×height. */
+  createOffscreenTarget(width: number, height: number): OffscreenTarget {
+    const texture = this.device.createTexture({
+      label: 'GpuScene.export',
+      size: [width, height],
+      format: this.context.canvasFormat,
+      usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
+    });
+    const readback = new CanvasReadback(this.device);
+    const targets = this.renderer.createTargets(width, height);
+    return {
+      texture,
+      view: texture.createView(),
+      readback,
+      targets,
+      destroy: () => {
+        texture.destroy();
+        readback.destroy();
+        targets.destroy();
+      },
+    };
+  }
+
   /**
-   * Renders a width×height picture into a texture of its own, one band of rows per submit
-   * (`encodeTile` draws the band, clearing the texture on the first), and reads it back.
+   * Renders a width×height picture into a texture, one band of rows per submit (`encodeTile` draws
+   * the band, clearing the texture on the first), and reads it back. The texture is `kept` (its
+   * size) or made for this picture alone.
    */
   async renderOffscreen(
     width: number,
@@ -200,17 +233,11 @@ export class GpuScene {
       targets: AntialiasTargets,
     ) => void,
     onProgress: (fraction: number) => void,
+    kept?: OffscreenTarget,
   ): Promise<Pixels> {
-    const texture = this.device.createTexture({
-      label: 'GpuScene.export',
-      size: [width, height],
-      format: this.context.canvasFormat,
-      usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
-    });
-    const readback = new CanvasReadback(this.device);
-    const targets = this.renderer.createTargets(width, height);
+    const offscreen = kept ?? this.createOffscreenTarget(width, height);
+    const { texture, view, readback, targets } = offscreen;
     try {
-      const view = texture.createView();
       for (let y = 0; y < height; y += EXPORT_TILE_ROWS) {
         const encoder = this.device.createCommandEncoder({ label: 'GpuScene.exportTile' });
         // Each band reaches a row into its neighbours, so its edge pixels see every neighbour.
@@ -224,9 +251,7 @@ export class GpuScene {
       }
       return await readback.read(this.context.canvasFormat);
     } finally {
-      texture.destroy();
-      readback.destroy();
-      targets.destroy();
+      if (!kept) offscreen.destroy();
     }
   }
 }

@@ -10,10 +10,18 @@ import { shaderVariant, variantKey } from '../scene/shader-variant';
 import { DEFAULT_STATE, MAX_CANVAS_SIZE, foldPose, type SceneState } from '../scene/state';
 import { AnimationClock } from './animation-clock';
 import { CanvasSizer } from './canvas-sizer';
-import { GpuScene, type FrameResult } from './gpu-scene';
+import { GpuScene, type FrameResult, type OffscreenTarget } from './gpu-scene';
 import { FrameLoop } from './frame-loop';
 import { PatternLibrary } from './pattern-library';
 import { usableState } from './usable-state';
+
+/** Pictures of one moment's settings at chosen animated times (the frames of a video). */
+export interface ImageSeries {
+  /** The picture at animated time `seconds`. */
+  renderAt(seconds: number): Promise<Pixels>;
+  /** Frees the series' GPU target once the pictures before it are done. */
+  close(): Promise<void>;
+}
 
 export class TorusApp {
   private gpu: GpuScene | null = null;
@@ -200,17 +208,60 @@ export class TorusApp {
     return this.enqueue(async () => {
       const gpu = this.ready();
       const state = { ...this.state, eye: this.currentEye(), size: null };
-      await gpu.renderer.preparePipeline(shaderVariant(state));
-      const plan = framePlan(state, this.clock.seconds(), width, height);
       const texture = this.texture ?? gpu.fallback;
-      return gpu.renderOffscreen(
-        width,
-        height,
-        (encoder, target, band, first, targets) =>
-          gpu.renderer.encode(encoder, target, plan, texture, { keep: !first, within: band, targets }),
-        onProgress,
-      );
+      return this.renderPicture(gpu, state, texture, this.clock.seconds(), width, height, onProgress);
     });
+  }
+
+  /**
+   * Pictures at width×height of this moment's settings (camera as on screen; later changes are not
+   * followed) at chosen animated times, rendered off screen into one target kept until `close()`.
+   */
+  imageSeries(width: number, height: number): ImageSeries {
+    const limit = this.maxImageSize;
+    if (![width, height].every((side) => Number.isInteger(side) && side >= 1 && side <= limit)) {
+      throw new RangeError(`${width} × ${height} is outside what this GPU renders: 1 to ${limit} pixels a side.`);
+    }
+    const owner = this.ready();
+    const state = { ...this.state, eye: this.currentEye(), size: null };
+    const texture = this.texture ?? owner.fallback;
+    let target: OffscreenTarget | null = null;
+    return {
+      renderAt: (seconds) =>
+        this.enqueue(() => {
+          if (this.ready() !== owner) throw new Error('The GPU was reset while the pictures were rendering.');
+          target ??= owner.createOffscreenTarget(width, height);
+          return this.renderPicture(owner, state, texture, seconds, width, height, () => undefined, target);
+        }),
+      close: () =>
+        this.enqueue(() => {
+          target?.destroy();
+          target = null;
+          return Promise.resolve();
+        }),
+    };
+  }
+
+  private async renderPicture(
+    gpu: GpuScene,
+    state: SceneState,
+    texture: GPUTexture,
+    seconds: number,
+    width: number,
+    height: number,
+    onProgress: (fraction: number) => void,
+    target?: OffscreenTarget,
+  ): Promise<Pixels> {
+    await gpu.renderer.preparePipeline(shaderVariant(state));
+    const plan = framePlan(state, seconds, width, height);
+    return gpu.renderOffscreen(
+      width,
+      height,
+      (encoder, view, band, first, targets) =>
+        gpu.renderer.encode(encoder, view, plan, texture, { keep: !first, within: band, targets }),
+      onProgress,
+      target,
+    );
   }
 
   /** Runs `task` on the GPU scene in turn with the frames (after any device rebuild). */
