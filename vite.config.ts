@@ -34,5 +34,9 @@ export default defineConfig({
     target: 'es2022',
     // Textures stay files fetched at run time, like any user image.
     assetsInlineLimit: 0,
+    // Every browser with WebGPU supports module preloading.
+    modulePreload: { polyfill: false },
+    // Licence headers (/*! ... */) stay: mediabunny's MPL-2.0 notice travels with its code.
+    rolldownOptions: { output: { comments: { legal: true } } },
   },
 });
