@@ -17,6 +17,7 @@ import { bindOrbitControls } from './ui/orbit-controls';
 import { buildSettingsPanel } from './ui/settings-panel';
 import { bindShortcuts, listShortcuts } from './ui/shortcuts';
 import { bindCopyLink, bindUrlSync } from './ui/url-sync';
+import { bindVideoControls } from './ui/video-controls';
 
 function element<T extends HTMLElement>(selector: string): T {
   const found = document.querySelector<T>(selector);
@@ -96,4 +97,18 @@ bindExport(
   },
   app,
   report,
+);
+bindVideoControls(
+  {
+    size: element<HTMLInputElement>('#video-size'),
+    fps: element<HTMLSelectElement>('#video-fps'),
+    quality: element<HTMLSelectElement>('#video-quality'),
+    format: element<HTMLSelectElement>('#video-format'),
+    save: element<HTMLButtonElement>('#save-video'),
+    progress: element<HTMLProgressElement>('#video-progress'),
+    cancel: element<HTMLButtonElement>('#cancel-video'),
+    note: element<HTMLElement>('#video-note'),
+    status: element<HTMLElement>('#video-status'),
+  },
+  app,
 );

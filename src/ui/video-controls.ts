@@ -1,0 +1,89 @@
+// "Save video": one turn of the spin at the size, frame rate, quality and format chosen, with a
+// progress bar and Cancel. The button says beforehand when there is no turn to record or no
+// encoder; the recording itself (video-recording.ts, the recorder, the muxer) loads on the first
+// save. No GPU calls here.
+
+import type { ImageSeries } from '../app/torus-app';
+import { planTurn, type TurnFrames } from '../scene/turn-frames';
+import type { SceneState } from '../scene/state';
+
+export interface VideoApp {
+  readonly maxImageSize: number;
+  getState(): SceneState;
+  subscribe(listener: (state: SceneState) => void): void;
+  imageSeries(width: number, height: number): ImageSeries;
+}
+
+export interface VideoElements {
+  readonly size: HTMLInputElement;
+  readonly fps: HTMLSelectElement;
+  readonly quality: HTMLSelectElement;
+  readonly format: HTMLSelectElement;
+  readonly save: HTMLButtonElement;
+  readonly progress: HTMLProgressElement;
+  readonly cancel: HTMLButtonElement;
+  /** What the next video will be, or why there is none; describes the button. */
+  readonly note: HTMLElement;
+  /** Progress and the outcome of the last video. */
+  readonly status: HTMLElement;
+}
+
+/** What the note says of a turn that can be recorded. */
+export function describeTurn(frames: TurnFrames): string {
+  const turn = `One turn: ${frames.count} frames, ${frames.turnSeconds.toFixed(2)} s`;
+  if (frames.openMotions.length === 0) return `${turn}; the video loops.`;
+  const [what, are, they] =
+    frames.openMotions.length === 1
+      ? [`The ${frames.openMotions[0]}`, 'moves and is', 'it']
+      : ['The tilt and the light', 'move and are', 'they'];
+  return `${turn}. ${what} also ${are} not back where ${they} started after one turn, so the loop jumps.`;
+}
+
+export function bindVideoControls(elements: VideoElements, app: VideoApp): void {
+  const { size, fps, quality, format, save, progress, cancel, note, status } = elements;
+  const encoderMissing = typeof VideoEncoder === 'undefined';
+  let recording: AbortController | null = null;
+
+  const plan = () => planTurn(app.getState(), Number(fps.value));
+  const reflect = (): void => {
+    const turn = plan();
+    if (encoderMissing)
+      note.textContent = 'Saving video needs WebCodecs, which this browser lacks; Save PNG still works.';
+    else note.textContent = turn.ok ? describeTurn(turn.frames) : turn.reason;
+    save.disabled = recording !== null || encoderMissing || !turn.ok;
+  };
+  const setBusy = (busy: AbortController | null): void => {
+    recording = busy;
+    for (const input of [size, fps, quality, format]) input.disabled = busy !== null;
+    progress.hidden = busy === null;
+    cancel.hidden = busy === null;
+    progress.value = 0;
+    reflect();
+  };
+
+  const record = async (): Promise<void> => {
+    const turn = plan();
+    if (!turn.ok) {
+      status.textContent = turn.reason;
+      return;
+    }
+    const controller = new AbortController();
+    setBusy(controller);
+    status.textContent = 'Preparing the video…';
+    try {
+      const { recordVideo } = await import('./video-recording');
+      const choices = { size: size.value, quality: quality.value, format: format.value };
+      await recordVideo(app, turn.frames, choices, progress, status, controller.signal);
+    } catch (error) {
+      status.textContent = `The video recorder could not be loaded: ${error instanceof Error ? error.message : String(error)}`;
+    } finally {
+      setBusy(null);
+    }
+  };
+
+  save.addEventListener('click', () => void record());
+  cancel.addEventListener('click', () => recording?.abort());
+  fps.addEventListener('change', reflect);
+  app.subscribe(reflect);
+  reflect();
+}

@@ -1,0 +1,72 @@
+// One press of "Save video": reads the size, records the turn with progress, saves the file and
+// says how it went, or why there is none. Loaded with the recorder on the first save, so that the
+// first frame's script stays as small as it was.
+
+import type { VideoFormatName, VideoQuality } from '../app/video-codecs';
+import { VideoCancelled, recordTurn, type VideoSource } from '../app/video-export';
+import type { TurnFrames } from '../scene/turn-frames';
+import { parseVideoSize } from './video-size';
+
+export interface VideoChoices {
+  readonly size: string;
+  readonly quality: string;
+  readonly format: string;
+}
+
+export interface RecordingApp extends VideoSource {
+  readonly maxImageSize: number;
+}
+
+/** Records one video as chosen; every outcome, cancelled or failed included, ends up in `status`. */
+export async function recordVideo(
+  app: RecordingApp,
+  frames: TurnFrames,
+  choices: VideoChoices,
+  progress: HTMLProgressElement,
+  status: HTMLElement,
+  signal: AbortSignal,
+): Promise<void> {
+  const size = parseVideoSize(choices.size, app.maxImageSize);
+  if (!size.ok) {
+    status.textContent = size.reason;
+    return;
+  }
+  const started = performance.now();
+  const request = {
+    width: size.width,
+    height: size.height,
+    fps: frames.fps,
+    quality: choices.quality as VideoQuality,
+    format: choices.format as VideoFormatName | 'auto',
+  };
+  try {
+    const video = await recordTurn(
+      app,
+      request,
+      frames,
+      (done) => {
+        progress.value = done / frames.count;
+        status.textContent = `Recording frame ${done} of ${frames.count}…`;
+      },
+      signal,
+    );
+    download(video.file, video.fileName);
+    const took = ((performance.now() - started) / 1000).toFixed(1);
+    const kilobytes = Math.max(1, Math.round(video.file.size / 1024));
+    status.textContent = `Saved ${video.fileName}: ${video.format.label}, ${video.frames} frames, ${kilobytes} KB, in ${took} s.`;
+  } catch (error) {
+    status.textContent =
+      error instanceof VideoCancelled
+        ? 'Video cancelled; nothing was saved.'
+        : `The video could not be made: ${error instanceof Error ? error.message : String(error)}`;
+  }
+}
+
+function download(file: Blob, name: string): void {
+  const link = document.createElement('a');
+  link.href = URL.createObjectURL(file);
+  link.download = name;
+  link.click();
+  // The download has its own reference to the file by then.
+  setTimeout(() => URL.revokeObjectURL(link.href), 60_000);
+}

@@ -1,0 +1,333 @@
+// "Save video" through the real controls: a 96×96, 12-frame turn is saved, read back with mediabunny
+// and holds the right frames, size and duration, its frames matching pixels() at their times;
+// Cancel stops a recording and the app goes on; a spin speed of 0, bad sizes, a browser without
+// WebCodecs and one without any codec each get a clear message.
+
+import { existsSync, mkdirSync, readFileSync, readdirSync, rmSync } from 'node:fs';
+import { resolve } from 'node:path';
+import type { Page } from 'puppeteer-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { BrowserSession, afterTwoFrames, type AppPage } from './support/browser-session';
+import { OUTPUT_DIR, saveScreenshot } from './support/golden';
+import { assertNotBlank, readCanvas, type Image } from './support/images';
+import { decodeVideo } from './support/video-reader';
+
+let session: BrowserSession;
+const downloads = resolve(OUTPUT_DIR, 'video-downloads');
+const LONG_WAIT = { timeout: 240_000, polling: 100 };
+
+beforeAll(async () => {
+  session = await BrowserSession.start();
+  rmSync(downloads, { recursive: true, force: true });
+  mkdirSync(downloads, { recursive: true });
+  const client = await session.browser.target().createCDPSession();
+  await client.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+});
+afterAll(async () => session?.close());
+
+const status = (page: Page) => page.$eval('#video-status', (s) => s.textContent ?? '');
+const note = (page: Page) => page.$eval('#video-note', (s) => s.textContent ?? '');
+const saveDisabled = (page: Page) => page.$eval('#save-video', (b) => (b as HTMLButtonElement).disabled);
+const frameCount = (page: Page) => page.evaluate(() => window.torusApp.debug.frameCount());
+
+/** Types into the size field as a user would: select what is there, type over it. */
+async function typeSize(page: Page, size: string): Promise<void> {
+  await page.click('#video-size', { count: 3 });
+  await page.keyboard.press('End');
+  await page.keyboard.down('Shift');
+  await page.keyboard.press('Home');
+  await page.keyboard.up('Shift');
+  await page.keyboard.type(size);
+}
+
+/** Waits until the video status reads `pattern`; fails with what it said instead. */
+async function waitForStatus(page: Page, pattern: RegExp): Promise<string> {
+  try {
+    await page.waitForFunction(
+      (source: string) => new RegExp(source).test(document.querySelector('#video-status')?.textContent ?? ''),
+      LONG_WAIT,
+      pattern.source,
+    );
+  } catch (error) {
+    throw new Error(`the video status never matched ${pattern}: it says "${await status(page)}"`, { cause: error });
+  }
+  return status(page);
+}
+
+/** Waits until the video status gives an outcome (not progress) and returns it. */
+async function outcome(page: Page): Promise<string> {
+  await page.waitForFunction(() => {
+    const said = document.querySelector('#video-status')?.textContent ?? '';
+    return said !== '' && !/^(Preparing|Recording)/.test(said);
+  }, LONG_WAIT);
+  return status(page);
+}
+
+/** Presses Save video with the controls as they are set; what the status says of it at the end. */
+async function pressSave(page: Page): Promise<string> {
+  // A fresh status, so that the last video's outcome is not taken for this one's.
+  await page.$eval('#video-status', (s) => (s.textContent = ''));
+  await page.click('#save-video');
+  return outcome(page);
+}
+
+/** The saved file, once Chromium has finished writing it (the partial file has another name). */
+async function savedFile(name: string): Promise<Uint8Array> {
+  const path = resolve(downloads, name);
+  const deadline = Date.now() + 60_000;
+  while (!existsSync(path)) {
+    if (Date.now() > deadline) throw new Error(`no download ${name}; found ${readdirSync(downloads).join(', ')}`);
+    await new Promise((poll) => setTimeout(poll, 100));
+  }
+  return new Uint8Array(readFileSync(path));
+}
+
+/** Mean absolute difference of each of R, G, B over the picture, in 1/255 steps. */
+function meanChannelError(a: Image, b: Image): number[] {
+  expect([a.width, a.height]).toEqual([b.width, b.height]);
+  const sums = [0, 0, 0];
+  for (let i = 0; i < a.data.length; i += 4) {
+    for (let c = 0; c < 3; c++) sums[c]! += Math.abs((a.data[i + c] ?? 0) - (b.data[i + c] ?? 0));
+  }
+  return sums.map((sum) => sum / (a.width * a.height));
+}
+
+/**
+ * An untextured torus lit from a fixed world direction: tilted, it precesses as it spins, so its
+ * outline and shading change every frame. A textured one would not do here: its red and white
+ * checks, 6 px across at 96 × 96, lose 5.7/255 of red to 4:2:0 chroma alone (measured without any
+ * codec), beyond the 3/255 the comparison allows; see docs/video.md.
+ */
+const SCENE = 'size=96x96&spinSpeed=360&animate=0&texture=0&lightFrame=world';
+
+/** The picture pixels() shows at animated time `seconds` from the pose at time 0, `spin0`. */
+async function pixelsAt(page: Page, spin0: number, seconds: number): Promise<Image> {
+  await page.evaluate((spin) => window.torusApp.set({ animate: '0', spin }), String(spin0 + 360 * seconds));
+  return readCanvas(page);
+}
+
+/** Counts GPU object creations by method (texture views included) before the page's script runs. */
+async function countGpuCreations(page: Page): Promise<void> {
+  await page.evaluateOnNewDocument(() => {
+    const counts: Record<string, number> = {};
+    (window as unknown as { gpuCreations: Record<string, number> }).gpuCreations = counts;
+    for (const proto of [GPUDevice.prototype, GPUTexture.prototype] as unknown as Record<string, unknown>[]) {
+      for (const name of Object.getOwnPropertyNames(proto)) {
+        // Descriptors, not properties: the prototype's getters throw without an object.
+        const original: unknown = Object.getOwnPropertyDescriptor(proto, name)?.value;
+        if (!name.startsWith('create') || typeof original !== 'function') continue;
+        proto[name] = function (this: unknown, ...args: unknown[]) {
+          counts[name] = (counts[name] ?? 0) + 1;
+          return (original as (...a: unknown[]) => unknown).apply(this, args);
+        };
+      }
+    }
+  });
+}
+
+const gpuCreations = (page: Page) =>
+  page.evaluate(() => ({ ...(window as unknown as { gpuCreations: Record<string, number> }).gpuCreations }));
+
+/** Saves a video with the controls as they are set; the file's bytes. */
+async function saveVideo(page: Page, name: string): Promise<Uint8Array> {
+  expect(await pressSave(page)).toMatch(new RegExp(`^Saved ${name.replace(/\./g, '\\.')}: `));
+  return savedFile(name);
+}
+
+describe('Save video', () => {
+  let app: AppPage;
+  beforeAll(async () => {
+    app = await session.open(SCENE, { width: 1280, height: 800, beforeNavigation: countGpuCreations });
+  });
+
+  it('saves one turn, 12 frames of 96 × 96 over 1 s, whose frames match pixels() at their times', async () => {
+    const { page } = app;
+    await typeSize(page, '96x96');
+    await page.select('#video-fps', '12');
+    expect(await note(page)).toBe('One turn: 12 frames, 1.00 s; the video loops.');
+    const before = await frameCount(page);
+    const said = await pressSave(page);
+    console.log(said);
+    expect(said).toMatch(/^Saved torus-turn-96x96-12fps-vp9\.webm: VP9 \(WebM\), 12 frames, \d+ KB, in [\d.]+ s\.$/);
+    expect(await page.$eval('#video-progress', (p) => (p as HTMLElement).hidden)).toBe(true);
+    expect(await page.$eval('#cancel-video', (b) => (b as HTMLElement).hidden)).toBe(true);
+    // Rendering the video drew no frames of the picture, and the paused app stays idle.
+    await afterTwoFrames(page);
+    expect(await frameCount(page)).toBe(before);
+
+    const k = 7;
+    const video = await decodeVideo(session, await savedFile('torus-turn-96x96-12fps-vp9.webm'), [0, k]);
+    expect(video.codec).toBe('vp9');
+    expect([video.width, video.height]).toEqual([96, 96]);
+    expect(video.timestamps.length).toBe(12);
+    video.timestamps.forEach((t, i) => expect(t).toBeCloseTo(i / 12, 3));
+    expect(video.duration).toBeCloseTo(1, 3);
+
+    const spin0 = Number((await page.evaluate(() => window.torusApp.state())).spin);
+    for (const index of [0, k]) {
+      const decoded = video.frames.get(index);
+      if (!decoded) throw new Error(`frame ${index} was not decoded`);
+      assertNotBlank(decoded, 20);
+      const expected = await pixelsAt(page, spin0, index / 12);
+      saveScreenshot(`video-frame-${index}`, decoded);
+      saveScreenshot(`video-pixels-${index}`, expected);
+      const error = meanChannelError(decoded, expected);
+      console.log(`frame ${index}: mean error per channel ${error.map((e) => e.toFixed(2)).join(', ')} (of 255)`);
+      for (const channel of error) expect(channel).toBeLessThanOrEqual(3);
+      // The frame is the picture of its own time, not of the frame before or after it.
+      for (const neighbour of [index - 1, index + 1]) {
+        const other = meanChannelError(decoded, await pixelsAt(page, spin0, neighbour / 12));
+        expect(Math.max(...other)).toBeGreaterThan(2 * Math.max(...error));
+      }
+    }
+    await page.evaluate((spin) => window.torusApp.set({ spin }), String(spin0));
+    expect(app.problems).toEqual([]);
+  });
+
+  it('writes AV1 in WebM and H.264 in MP4 (where the browser has it), a turn of 12.34 frames lasting one turn', async () => {
+    const { page } = app;
+    // 350 °/s: a turn of 1.0286 s is 12.34 frames at 12 fps; 12 are made, the last held to the end.
+    await page.evaluate(() => window.torusApp.set({ spinSpeed: '350' }));
+    await typeSize(page, '96x96');
+    await page.select('#video-fps', '12');
+    expect(await note(page)).toBe('One turn: 12 frames, 1.03 s; the video loops.');
+    for (const [format, codec, file] of [
+      ['webm-av1', 'av1', 'torus-turn-96x96-12fps-av1.webm'],
+      ['mp4-avc', 'avc', 'torus-turn-96x96-12fps-avc.mp4'],
+    ] as const) {
+      await page.select('#video-format', format);
+      const encodes = await page.evaluate(
+        (name) => VideoEncoder.isConfigSupported({ codec: name, width: 96, height: 96, bitrate: 250e3, framerate: 12 }),
+        codec === 'av1' ? 'av01.0.01M.08' : 'avc1.64000c',
+      );
+      if (!encodes.supported) {
+        expect(await pressSave(page)).toMatch(/^The video could not be made: This browser cannot encode .* at 96 × 96/);
+        continue;
+      }
+      const video = await decodeVideo(session, await saveVideo(page, file), [0]);
+      expect(video.codec).toBe(codec);
+      expect([video.width, video.height]).toEqual([96, 96]);
+      expect(video.timestamps.length).toBe(12);
+      video.timestamps.forEach((t, i) => expect(t).toBeCloseTo(i / 12, 3));
+      expect(video.duration).toBeCloseTo(360 / 350, 3);
+      for (const error of meanChannelError(video.frames.get(0)!, await readCanvas(page))) {
+        expect(error).toBeLessThanOrEqual(3);
+      }
+    }
+    await page.select('#video-format', 'auto');
+    await page.evaluate(() => window.torusApp.set({ spinSpeed: '360' }));
+    expect(app.problems).toEqual([]);
+  });
+
+  it('makes no GPU objects per frame: a video of 24 frames makes as many as one of 12', async () => {
+    const { page } = app;
+    await typeSize(page, '80x80');
+    const made: Record<string, number>[] = [];
+    for (const fps of ['12', '24']) {
+      await page.select('#video-fps', fps);
+      const before = await gpuCreations(page);
+      await saveVideo(page, `torus-turn-80x80-${fps}fps-vp9.webm`);
+      const after = await gpuCreations(page);
+      // Command encoders are made per submit by design; everything else counts.
+      made.push(
+        Object.fromEntries(
+          Object.entries(after)
+            .filter(([name]) => name !== 'createCommandEncoder')
+            .map(([name, n]): [string, number] => [name, n - (before[name] ?? 0)])
+            .filter(([, n]) => n !== 0),
+        ),
+      );
+    }
+    console.log('GPU objects made per video:', JSON.stringify(made));
+    expect(made[1]).toEqual(made[0]);
+    expect(made[0]!.createTexture).toBeGreaterThan(0);
+    expect(app.problems).toEqual([]);
+  });
+
+  it('says there is no turn to record while the spin speed is 0', async () => {
+    const { page } = app;
+    await page.select('#video-fps', '12');
+    await page.evaluate(() => window.torusApp.set({ spinSpeed: '0' }));
+    expect(await saveDisabled(page)).toBe(true);
+    expect(await note(page)).toBe('Spin speed is 0: there is no turn to record.');
+    expect(await page.$eval('#save-video', (b) => b.getAttribute('aria-describedby'))).toBe('video-note');
+    await page.evaluate(() => window.torusApp.set({ spinSpeed: '360', tiltSpeed: '90' }));
+    expect(await saveDisabled(page)).toBe(false);
+    expect(await note(page)).toBe(
+      'One turn: 12 frames, 1.00 s. The tilt also moves and is not back where it started after one turn, so the loop jumps.',
+    );
+    await page.evaluate(() => window.torusApp.set({ tiltSpeed: '720' }));
+    expect(await note(page)).toMatch(/the video loops\.$/);
+    await page.evaluate(() => window.torusApp.set({ tiltSpeed: '0' }));
+  });
+
+  it('refuses odd sizes and sizes over the GPU limit with a clear message', async () => {
+    const { page } = app;
+    const limit = await page.evaluate(() =>
+      navigator.gpu.requestAdapter().then((a) => a!.limits.maxTextureDimension2D),
+    );
+    for (const [typed, message] of [
+      ['97x96', /97 × 96 has an odd side.*try 96 × 96\.$/],
+      [`${limit + 2}x64`, new RegExp(`larger than this GPU renders: at most \\d+ pixels a side\\.$`)],
+      ['large', /"large" is not a video size/],
+    ] as const) {
+      await typeSize(page, typed);
+      expect(await pressSave(page)).toMatch(message);
+      expect(await saveDisabled(page)).toBe(false);
+    }
+    expect(readdirSync(downloads).filter((name) => name.startsWith('torus-turn-97'))).toEqual([]);
+    expect(app.problems).toEqual([]);
+  });
+
+  it('stops at Cancel, saves nothing and leaves the app running', async () => {
+    const { page } = app;
+    await page.evaluate(() => window.torusApp.set({ spinSpeed: '5' }));
+    await typeSize(page, '64x64');
+    await page.select('#video-fps', '12');
+    await page.click('#save-video');
+    expect(await waitForStatus(page, /^Recording frame (?:[3-9]|[1-9]\d+) of \d+/)).toMatch(/ of 864…$/);
+    await page.click('#cancel-video');
+    expect(await outcome(page)).toBe('Video cancelled; nothing was saved.');
+    expect(await saveDisabled(page)).toBe(false);
+    expect(await page.$eval('#video-size', (i) => (i as HTMLInputElement).disabled)).toBe(false);
+    expect(readdirSync(downloads).filter((name) => name.startsWith('torus-turn-64x64'))).toEqual([]);
+    expect((await page.evaluate(() => window.torusApp.state())).spinSpeed).toBe('5');
+    assertNotBlank(await readCanvas(page));
+    expect(app.problems).toEqual([]);
+  });
+});
+
+describe('without an encoder', () => {
+  it('says WebCodecs is missing, and the app keeps running', async () => {
+    const app = await session.open('size=96x96&animate=0', {
+      beforeNavigation: async (page) => {
+        await page.evaluateOnNewDocument(() => {
+          delete (window as { VideoEncoder?: unknown }).VideoEncoder;
+        });
+      },
+    });
+    expect(await saveDisabled(app.page)).toBe(true);
+    expect(await note(app.page)).toMatch(/^Saving video needs WebCodecs, which this browser lacks/);
+    assertNotBlank(await readCanvas(app.page));
+    expect(app.problems).toEqual([]);
+    await app.page.close();
+  });
+
+  it('says no codec is available, and the app keeps running', async () => {
+    const app = await session.open('size=96x96&animate=0&spinSpeed=360', {
+      beforeNavigation: async (page) => {
+        await page.evaluateOnNewDocument(() => {
+          VideoEncoder.isConfigSupported = (config) => Promise.resolve({ supported: false, config });
+        });
+      },
+    });
+    await typeSize(app.page, '96x96');
+    expect(await pressSave(app.page)).toMatch(
+      /encodes none of VP9 \(WebM\), AV1 \(WebM\), H\.264 \(MP4\) at 96 × 96 at 30 fps/,
+    );
+    expect(await saveDisabled(app.page)).toBe(false);
+    assertNotBlank(await readCanvas(app.page));
+    expect(app.problems).toEqual([]);
+    await app.page.close();
+  });
+});

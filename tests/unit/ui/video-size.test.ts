@@ -1,0 +1,30 @@
+// The video size field: W×H with even sides, within the GPU's limit, and a message for anything else.
+
+import { describe, expect, it } from 'vitest';
+import { parseVideoSize } from '../../../src/ui/video-size';
+
+describe('parseVideoSize', () => {
+  it('reads W×H written in the usual ways', () => {
+    for (const text of ['640x360', ' 640 x 360 ', '640×360', '640X360', '640*360']) {
+      expect(parseVideoSize(text, 8192)).toEqual({ ok: true, width: 640, height: 360 });
+    }
+    expect(parseVideoSize('8192x16', 8192)).toEqual({ ok: true, width: 8192, height: 16 });
+  });
+
+  it('explains odd, oversized, undersized and unreadable sizes', () => {
+    const reason = (text: string, max = 4096) => {
+      const size = parseVideoSize(text, max);
+      return size.ok ? null : size.reason;
+    };
+    expect(reason('97x97')).toBe(
+      '97 × 97 has an odd side; video needs even sides (colour is stored at half resolution): try 96 × 96.',
+    );
+    expect(reason('640x17')).toMatch(/try 640 × 16\.$/);
+    expect(reason('4098x64')).toBe('4098 × 64 is larger than this GPU renders: at most 4096 pixels a side.');
+    expect(reason('8x8')).toMatch(/too small: a video needs at least 16 pixels a side/);
+    expect(reason('big')).toBe('"big" is not a video size: type width×height, e.g. 640x360.');
+    expect(reason('')).toMatch(/is not a video size/);
+    expect(reason('1e3x500')).toMatch(/is not a video size/);
+    expect(reason('-640x360')).toMatch(/is not a video size/);
+  });
+});
