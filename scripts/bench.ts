@@ -189,11 +189,19 @@ async function measureFirstFrame(session: BrowserSession): Promise<number> {
   return median(samples);
 }
 
-function productionJsGzipBytes(): number {
+/**
+ * Gzipped bytes of the production JS: what index.html loads for the first frame (its module
+ * script and any preloads), and the chunks loaded only on use (the video recorder).
+ */
+function productionJsGzipBytes(): { firstFrame: number; onUse: number } {
   const dir = resolve(DIST, 'assets');
-  return readdirSync(dir)
-    .filter((f) => f.endsWith('.js'))
-    .reduce((sum, f) => sum + gzipSync(readFileSync(resolve(dir, f))).length, 0);
+  const html = readFileSync(resolve(DIST, 'index.html'), 'utf8');
+  const loaded = new Set([...html.matchAll(/(?:src|href)="\.\/assets\/([^"]+\.js)"/g)].map((m) => m[1]));
+  const sizes = { firstFrame: 0, onUse: 0 };
+  for (const f of readdirSync(dir).filter((name) => name.endsWith('.js'))) {
+    sizes[loaded.has(f) ? 'firstFrame' : 'onUse'] += gzipSync(readFileSync(resolve(dir, f))).length;
+  }
+  return sizes;
 }
 
 const session = await BrowserSession.start();
@@ -230,14 +238,17 @@ try {
     `  classic ${solvers.classicMs.toFixed(2)} ms = ${(solvers.classicRaysPerSecond / 1e6).toFixed(1)} M intersections/s`,
   );
   const firstFrameMs = await measureFirstFrame(session);
-  const jsGzipBytes = productionJsGzipBytes();
+  const js = productionJsGzipBytes();
+  const jsGzipBytes = js.firstFrame;
   console.log(`\nNavigation to first frame (torusApp.ready, median of 3): ${firstFrameMs.toFixed(0)} ms`);
-  console.log(`Production JS, gzipped: ${(jsGzipBytes / 1024).toFixed(1)} kB`);
+  console.log(
+    `Production JS, gzipped: ${(jsGzipBytes / 1024).toFixed(1)} kB for the first frame, ${(js.onUse / 1024).toFixed(1)} kB loaded on use`,
+  );
   const output = resolve(import.meta.dirname, '../tests/output');
   mkdirSync(output, { recursive: true });
   writeFileSync(
     resolve(output, 'bench.json'),
-    `${JSON.stringify({ browser: version, quick, rounds: ROUNDS, warmUp: WARM_UP, frames, features, solvers, firstFrameMs, jsGzipBytes }, null, 2)}\n`,
+    `${JSON.stringify({ browser: version, quick, rounds: ROUNDS, warmUp: WARM_UP, frames, features, solvers, firstFrameMs, jsGzipBytes, jsOnUseGzipBytes: js.onUse }, null, 2)}\n`,
   );
   console.log(`\nWrote tests/output/bench.json`);
 } finally {
