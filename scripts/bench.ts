@@ -167,13 +167,19 @@ async function measureFirstFrame(): Promise<number[]> {
   return samples;
 }
 
-function productionJsGzipBytes(): { main: number; total: number } {
+/**
+ * Gzipped bytes of the production JS: what index.html loads for the first frame (its module
+ * script and any preloads), and the chunks loaded only on use (the video recorder).
+ */
+function productionJsGzipBytes(): { firstFrame: number; onUse: number } {
   const dir = resolve(DIST, 'assets');
-  const sizes = readdirSync(dir)
-    .filter((f) => f.endsWith('.js'))
-    .map((f) => ({ f, bytes: gzipSync(readFileSync(resolve(dir, f))).length }));
-  const main = sizes.find((s) => s.f.startsWith('index-'))?.bytes ?? 0;
-  return { main, total: sizes.reduce((sum, s) => sum + s.bytes, 0) };
+  const html = readFileSync(resolve(DIST, 'index.html'), 'utf8');
+  const loaded = new Set([...html.matchAll(/(?:src|href)="\.\/assets\/([^"]+\.js)"/g)].map((m) => m[1]));
+  const sizes = { firstFrame: 0, onUse: 0 };
+  for (const f of readdirSync(dir).filter((name) => name.endsWith('.js'))) {
+    sizes[loaded.has(f) ? 'firstFrame' : 'onUse'] += gzipSync(readFileSync(resolve(dir, f))).length;
+  }
+  return sizes;
 }
 
 const ratio = (a: number, b: number) => (a / b).toFixed(2);
@@ -227,7 +233,7 @@ try {
     `\nNavigation to first frame, fresh browser each (median of 3): ${median(firstFrames).toFixed(0)} ms [${firstFrames.map((s) => s.toFixed(0)).join(', ')}]`,
   );
   console.log(
-    `Production JS, gzipped: ${(js.main / 1024).toFixed(1)} kB main chunk, ${(js.total / 1024).toFixed(1)} kB in all`,
+    `Production JS, gzipped: ${(js.firstFrame / 1024).toFixed(1)} kB loaded for the first frame, ${(js.onUse / 1024).toFixed(1)} kB loaded on use`,
   );
   const output = resolve(import.meta.dirname, '../tests/output');
   mkdirSync(output, { recursive: true });

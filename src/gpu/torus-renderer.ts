@@ -35,6 +35,8 @@ export class TorusRenderer {
   private readonly samplers: Record<Filter, GPUSampler>;
   private readonly bindGroups = new WeakMap<GPUTexture, Map<Filter, GPUBindGroup>>();
   private readonly targets = new Map<string, RenderTargets>();
+  /** Views of output textures by format: a kept output (an off-screen band) is viewed once. */
+  private readonly views = new WeakMap<GPUTexture, Map<GPUTextureFormat, GPUTextureView>>();
   private readonly targetLayouts: TargetLayouts;
 
   private constructor(
@@ -130,9 +132,7 @@ export class TorusRenderer {
     const antialiased = pipelines.supersample !== null;
     targets.prepare(box, antialiased);
 
-    const picture = scaled
-      ? targets.prepareUpscale(area, output).view
-      : output.createView({ format: pipelines.format });
+    const picture = scaled ? targets.prepareUpscale(area, output).view : this.view(output, pipelines.format);
     const distance = antialiased ? targets.antialias().distanceView : null;
     const group = this.bindGroup(pattern, plan.filter);
     const timestamps = options.timestamps;
@@ -206,8 +206,22 @@ export class TorusRenderer {
 
     if (scaled) {
       const stampsLast = stamps(false, true).timestampWrites;
-      this.upscale.encode(encoder, targets.scaled(), output.createView({ format: this.formats.srgb }), stampsLast);
+      this.upscale.encode(encoder, targets.scaled(), this.view(output, this.formats.srgb), stampsLast);
     }
+  }
+
+  private view(texture: GPUTexture, format: GPUTextureFormat): GPUTextureView {
+    let views = this.views.get(texture);
+    if (!views) {
+      views = new Map();
+      this.views.set(texture, views);
+    }
+    let view = views.get(format);
+    if (!view) {
+      view = texture.createView({ format });
+      views.set(format, view);
+    }
+    return view;
   }
 
   /** The targets of `width`×`height` pictures, made once and kept for the last few sizes. */
