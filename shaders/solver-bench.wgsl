@@ -15,8 +15,19 @@ struct RayList {
   rays: array<u32>,
 }
 
+// The list as the second pass reads it, beside its indirect dispatch (which cannot share a pass
+// with a writable binding of the same buffer).
+struct RayListView {
+  workgroups: u32,
+  y: u32,
+  z: u32,
+  count: u32,
+  rays: array<u32>,
+}
+
 @group(1) @binding(0) var<storage, read_write> benchResults: array<vec2f>;
 @group(1) @binding(1) var<storage, read_write> undecided: RayList;
+@group(1) @binding(2) var<storage, read> undecidedRays: RayListView;
 
 const BENCH_WORKGROUP: u32 = 64u;
 
@@ -56,10 +67,10 @@ fn benchMarch(@builtin(global_invocation_id) id: vec3u) {
 
 @compute @workgroup_size(64)
 fn benchSearch(@builtin(global_invocation_id) id: vec3u) {
-  if (id.x >= atomicLoad(&undecided.count)) {
+  if (id.x >= undecidedRays.count) {
     return;
   }
-  let index = undecided.rays[id.x];
+  let index = undecidedRays.rays[id.x];
   let ray = benchRay(index);
   let hit = searchTorus(ray, frame.minorRadius);
   benchResults[index] = vec2f(worldDistance(ray, hit.found, hit.t), 0.0);

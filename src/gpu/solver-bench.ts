@@ -123,9 +123,13 @@ export class SolverBench {
     const group = (pipeline: GPUComputePipeline, index: number, entries: GPUBindGroupEntry[]) =>
       this.device.createBindGroup({ layout: pipeline.getBindGroupLayout(index), entries });
     const frameEntry = [{ binding: 0, resource: { buffer: this.uniforms } }];
-    const ownEntries = [
+    const marchEntries = [
       { binding: 0, resource: { buffer: results } },
       { binding: 1, resource: { buffer: list } },
+    ];
+    const searchEntries = [
+      { binding: 0, resource: { buffer: results } },
+      { binding: 2, resource: { buffer: list } },
     ];
     const classic = solver === 'classic';
     const encoder = this.device.createCommandEncoder({ label: 'SolverBench.encoder' });
@@ -144,7 +148,7 @@ export class SolverBench {
     });
     march.setPipeline(pipelines.march);
     march.setBindGroup(0, group(pipelines.march, 0, frameEntry));
-    march.setBindGroup(1, group(pipelines.march, 1, ownEntries));
+    march.setBindGroup(1, group(pipelines.march, 1, marchEntries));
     march.dispatchWorkgroups(Math.ceil(rays / WORKGROUP));
     march.end();
     if (!classic) {
@@ -156,7 +160,7 @@ export class SolverBench {
       });
       search.setPipeline(pipelines.search);
       search.setBindGroup(0, group(pipelines.search, 0, frameEntry));
-      search.setBindGroup(1, group(pipelines.search, 1, ownEntries));
+      search.setBindGroup(1, group(pipelines.search, 1, searchEntries));
       search.dispatchWorkgroupsIndirect(list, 0);
       search.end();
     }
