@@ -1,77 +1,87 @@
 // The first-root march every pixel runs: the pieces and the monotone Newton steps of the full
-// search (shaders/torus-search.wgsl), but a fixed number of steps in straight-line code, with
-// no loop and no early exit. A software rasteriser executes every instruction for every pixel
-// whatever the branches, and a GPU runs this in lock-step across a wave. The march moves right
-// through the convex pieces (left from the end of the concave piece when F ≤ 0 there) and ends
-// with a certificate: a root converged to within the step tolerance, or a proven miss, or
+// search (shaders/torus-search.wgsl), but a fixed number of steps in straight-line code, with no
+// loop and no early exit. A software rasteriser executes every instruction for every pixel
+// whatever the branches, and a GPU runs this in lock-step across a wave. Two marches, each a
+// plain Newton step repeated: one through the first convex piece, then one from the end of the
+// concave piece (leftwards into it if F ≤ 0 there, else rightwards through the last piece). It
+// ends with a certificate: a root converged to within the step tolerance, or a proven miss, or
 // undecided; undecided pixels get the full search in a second pass over just those pixels.
 
 struct MarchHit {
-  found: bool,
+  found: bool,    // for an undecided ray, a guess (see marchGuess)
   t: f32,
   certain: bool,  // false: the march did not finish; run searchTorus for this ray
 }
 
 struct March {
-  x: f32,         // where the march stands
+  x: f32,
   value: vec2f,   // (F, safe step) at x
   slope: f32,     // F'(x)
-  end: f32,       // the right end of the piece being searched
-  first: bool,    // still in the first convex piece
-  backward: bool, // in the concave piece, moving left from its end
-  missed: bool,   // the last convex piece has no root either: a proven miss
+  left: bool,     // F turned upwards, or reached `end`, above zero: no root in this convex piece
 }
 
-// One step. A convex piece that F leaves without a root (F turned upwards, or the march
-// reached the piece's end above zero) hands over to `second`: the concave piece from its end
-// if F ≤ 0 there, else the last convex piece. Newton never passes a root from the Fourier side;
-// a step that would use a slope of the wrong sign stalls instead (the march then stays
+// One Newton step from the Fourier side, never past `end`. Newton never passes a root from that
+// side; a step that would use a slope of the wrong sign stalls instead (the march then stays
 // undecided). For thin tubes a step is at least |h|, which cannot cross the surface.
-fn marchStep(m: March, second: March, ray: TraceRay, rho: f32, c: vec3f) -> March {
-  let leave = m.value.x > 0.0 && (m.slope >= 0.0 || m.x >= m.end);
-  let jump = leave && m.first;
-  let x = select(m.x, second.x, jump);
-  let value = select(m.value, second.value, jump);
-  let slope = select(m.slope, second.slope, jump);
-  let end = select(m.end, second.end, jump);
-  let newton = select(0.0, -value.x / slope, slope < 0.0);
-  let stride = select(-1.0, 1.0, newton >= 0.0) * max(abs(newton), abs(value.y));
-  let next = min(x + stride, end);
-  return March(next, torusSample(ray, next, rho, c), quarticSlope(next, c), end, m.first && !leave,
-               select(m.backward, second.backward, jump), m.missed || (leave && !m.first));
+fn marchStep(m: March, end: f32, forward: bool, ray: TraceRay, rho: f32, c: vec3f) -> March {
+  let left = m.left || (forward && m.value.x > 0.0 && (m.slope >= 0.0 || m.x >= end));
+  let newton = select(0.0, -m.value.x / m.slope, m.slope < 0.0);
+  var stride = newton;
+  if (FACTORED_FIELD) {
+    stride = select(-1.0, 1.0, newton >= 0.0) * max(abs(newton), abs(m.value.y));
+  }
+  let x = min(m.x + stride, end);
+  return March(x, torusSample(ray, x, rho, c), quarticSlope(x, c), left);
 }
 
-// Steps of the march: a pipeline cannot loop without paying for the loop, so they are written
-// out; src/scene/solver-constants.ts states the same count (MARCH_STEPS) for the CPU twin, and a
-// unit test holds the two together.
+// Whether an undecided rightward march in a convex piece will meet a root: the quadratic model at
+// its point, F + F'·d + F''·d²/2, dips below zero (F'' = 12t² + 2A). Close to a tangent, where the
+// march is slow, that is where the answer lies; anti-aliasing's sub-rays go by it.
+fn marchGuess(m: March, c: vec3f) -> bool {
+  let curvature = max(12.0 * m.x * m.x + 2.0 * c.x, 1e-30);
+  return m.value.x * curvature * 2.0 <= m.slope * m.slope;
+}
+
+// The steps of the two marches are written out, as a pipeline cannot loop without paying for
+// the loop; src/scene/solver-constants.ts states the same counts (MARCH_STEPS, MARCH_STEPS_AFTER)
+// for the CPU twin, and a unit test holds the two together.
 fn marchTorus(ray: TraceRay, rho: f32) -> MarchHit {
   let q = torusQuartic(ray, rho);
   let c = q.coefficients;
-  // Where the bounds cut the ray F ≥ 0 by construction: a negative value there is rounding.
-  let start = torusSample(ray, q.lo, rho, c);
-  let clamped = vec2f(select(start.x, max(start.x, 0.0), q.lo > ray.tMin), start.y);
-  let end1 = torusSample(ray, q.cut1, rho, c);
-  let atEnd = vec2f(select(end1.x, max(end1.x, 0.0), q.cut1 == q.hi), end1.y);
-  let concaveRoot = atEnd.x <= 0.0;
-  let second = March(q.cut1, atEnd, quarticSlope(q.cut1, c), select(q.hi, q.cut1, concaveRoot), false,
-                     concaveRoot, false);
-  let m0 = March(q.lo, clamped, quarticSlope(q.lo, c), q.cut0, true, false, false);
-  let m1 = marchStep(m0, second, ray, rho, c);
-  let m2 = marchStep(m1, second, ray, rho, c);
-  let m3 = marchStep(m2, second, ray, rho, c);
-  let m = marchStep(m3, second, ray, rho, c);
-
-  let leave = m.value.x > 0.0 && (m.slope >= 0.0 || m.x >= m.end);
-  let missed = m.missed || (leave && !m.first);
-  // Converged: the next Newton step is within the tolerance; reached: a convex piece's march
-  // stepped onto the root (F ≤ 0 by rounding).
   let tolerance = STEP_TOLERANCE * rho + STEP_FLOOR;
-  let converged = abs(m.value.x) <= tolerance * abs(m.slope) || m.value.x == 0.0;
-  let reached = !m.backward && m.value.x <= 0.0;
-  let found = q.bounded && !missed && !leave && (converged || reached);
+
+  // The first convex piece, rightwards from lo; where the bounds cut the ray F ≥ 0 by
+  // construction, so a negative value there is rounding.
+  let start = torusSample(ray, q.lo, rho, c);
+  let first0 = March(q.lo, vec2f(select(start.x, max(start.x, 0.0), q.lo > ray.tMin), start.y), quarticSlope(q.lo, c), false);
+  let first1 = marchStep(first0, q.cut0, true, ray, rho, c);
+  let first2 = marchStep(first1, q.cut0, true, ray, rho, c);
+  let first3 = marchStep(first2, q.cut0, true, ray, rho, c);
+  let first = marchStep(first3, q.cut0, true, ray, rho, c);
+  let leftFirst = first.left || (first.value.x > 0.0 && (first.slope >= 0.0 || first.x >= q.cut0));
+
+  // Then from the end of the concave piece: leftwards if the root is in it (F ≤ 0 there), else
+  // rightwards through the last convex piece, to hi.
+  let atEnd = torusSample(ray, q.cut1, rho, c);
+  let concaveRoot = select(atEnd.x, max(atEnd.x, 0.0), q.cut1 == q.hi) <= 0.0;
+  let end = select(q.hi, q.cut1, concaveRoot);
+  let forward = !concaveRoot;
+  let last0 = March(q.cut1, vec2f(select(atEnd.x, max(atEnd.x, 0.0), q.cut1 == q.hi), atEnd.y), quarticSlope(q.cut1, c), false);
+  let last1 = marchStep(last0, end, forward, ray, rho, c);
+  let last2 = marchStep(last1, end, forward, ray, rho, c);
+  let last = marchStep(last2, end, forward, ray, rho, c);
+  let leftLast = last.left || (forward && last.value.x > 0.0 && (last.slope >= 0.0 || last.x >= end));
+
+  // Converged: the next Newton step is within the tolerance; a rightward march that stepped onto
+  // the root (F ≤ 0 by rounding) has reached it.
+  let doneFirst = abs(first.value.x) <= tolerance * abs(first.slope) || first.value.x <= 0.0;
+  let doneLast = abs(last.value.x) <= tolerance * abs(last.slope) || (forward && last.value.x <= 0.0);
+  let inFirst = !leftFirst;
+  let decided = select(leftLast || doneLast, doneFirst, inFirst);
+  let guess = select(!forward || marchGuess(last, c), marchGuess(first, c), inFirst);
+  let found = q.bounded && select(!leftLast, true, inFirst) && (decided || guess);
   // Starting inside the tube (F < 0 at the eye), the first root is where the ray leaves it:
   // the full search handles that.
   let inside = start.x < 0.0 && q.lo <= ray.tMin;
-  let certain = !q.bounded || ((missed || found) && !inside);
-  return MarchHit(found, m.x, certain);
+  return MarchHit(found, select(last.x, first.x, inFirst), !q.bounded || (decided && !inside));
 }

@@ -14,8 +14,12 @@ export const SOLVER_CONSTANTS = {
   GRAZING_HIT: 1e-3,
 } as const;
 
-/** Steps of the straight-line march; shaders/torus-march.wgsl writes them out (a test counts them). */
+/**
+ * Steps of the straight-line march through the first convex piece, and from the end of the
+ * concave piece; shaders/torus-march.wgsl writes them out (a test counts them).
+ */
 export const MARCH_STEPS = 4;
+export const MARCH_STEPS_AFTER = 3;
 
 /**
  * Below this r/R the searches evaluate F in its factored form from the point; above it, as the

@@ -14,7 +14,7 @@ import {
   describeCompilation,
   pipelineConstants,
 } from '../../../src/gpu/shader-source';
-import { MARCH_STEPS } from '../../../src/scene/solver-constants';
+import { MARCH_STEPS, MARCH_STEPS_AFTER } from '../../../src/scene/solver-constants';
 
 const PROGRAMS = [
   RENDER_SHADER_PARTS,
@@ -97,8 +97,9 @@ describe('assembleShader', () => {
 });
 
 describe('the straight-line march', () => {
-  it('takes the MARCH_STEPS steps that the CPU twin takes', () => {
-    const march = SOLVER_BENCH_SHADER_PARTS.find((p) => p.file === 'shaders/torus-march.wgsl');
-    expect(march?.code.match(/= marchStep\(/g)?.length).toBe(MARCH_STEPS);
+  it('takes the MARCH_STEPS and MARCH_STEPS_AFTER steps that the CPU twin takes', () => {
+    const march = SOLVER_BENCH_SHADER_PARTS.find((p) => p.file === 'shaders/torus-march.wgsl')?.code ?? '';
+    expect(march.match(/= marchStep\(first\d, q\.cut0, true/g)?.length).toBe(MARCH_STEPS);
+    expect(march.match(/= marchStep\(last\d, end, forward/g)?.length).toBe(MARCH_STEPS_AFTER);
   });
 });
