@@ -1,8 +1,9 @@
 // Edge pass of the anti-aliasing, a compute pass over the traced box in 2×2 blocks (the quads a
-// rasteriser shades together): lists each block holding an edge pixel, so that only those are
-// traced again with 16 rays per pixel. A pixel is an edge when one of its 8 neighbours differs in
-// hit or miss (a silhouette) or, both hits, in distance by more than 5 % (a tube in front of
-// another part of the torus). Distances come from the primary and refine passes (-1 a miss).
+// rasteriser shades together): lists each block near an edge, so that only those are traced
+// again with 16 rays per pixel. A block is near an edge when the 4×4 window around it (every
+// neighbour of its four pixels) holds both hits and misses (a silhouette) or hit distances more
+// than 5 % apart (a tube in front of another part of the torus). Distances come from the primary
+// and refine passes (-1 a miss). Straight-line code: sixteen loads and a running min and max.
 
 @group(0) @binding(0) var primaryDistance: texture_2d<f32>;
 @group(0) @binding(1) var<storage, read_write> edgeWriter: PixelListWriter;
@@ -10,10 +11,22 @@
 
 const EDGE_DISTANCE_JUMP: f32 = 0.05;
 
-fn differs(own: f32, other: f32) -> bool {
-  let silhouette = (own < 0.0) != (other < 0.0);
-  let step = own >= 0.0 && other >= 0.0 && abs(own - other) > EDGE_DISTANCE_JUMP * min(own, other);
-  return silhouette || step;
+// (nearest hit, farthest hit, misses) of a window so far, with the distance `d` taken in.
+fn takeIn(window: vec3f, d: f32) -> vec3f {
+  let hit = d >= 0.0;
+  return vec3f(select(window.x, min(window.x, d), hit), select(window.y, max(window.y, d), hit), window.z + select(1.0, 0.0, hit));
+}
+
+fn distanceAt(at: vec2i, size: vec2i) -> f32 {
+  return textureLoad(primaryDistance, clamp(at, vec2i(0), size - 1), 0).r;
+}
+
+// The window's row `y`: four pixels from x - 1.
+fn takeRow(window: vec3f, block: vec2i, y: i32, size: vec2i) -> vec3f {
+  let a = takeIn(window, distanceAt(vec2i(block.x - 1, y), size));
+  let b = takeIn(a, distanceAt(vec2i(block.x, y), size));
+  let c = takeIn(b, distanceAt(vec2i(block.x + 1, y), size));
+  return takeIn(c, distanceAt(vec2i(block.x + 2, y), size));
 }
 
 @compute @workgroup_size(8, 8)
@@ -24,21 +37,14 @@ fn edgeMain(@builtin(global_invocation_id) id: vec3u) {
   if (block.x >= end.x || block.y >= end.y) {
     return;
   }
-  // The 4×4 window around the block: every neighbour of its four pixels.
   let size = vec2i(textureDimensions(primaryDistance));
-  var window: array<f32, 16>;
-  for (var k = 0; k < 16; k++) {
-    let at = clamp(block + vec2i(k % 4 - 1, k / 4 - 1), vec2i(0), size - 1);
-    window[k] = textureLoad(primaryDistance, at, 0).r;
-  }
-  var edge = false;
-  for (var p = 0; p < 4; p++) {
-    let own = 5 + (p % 2) + 4 * (p / 2);
-    for (var n = 0; n < 9; n++) {
-      edge = edge || differs(window[own], window[own + (n % 3 - 1) + 4 * (n / 3 - 1)]);
-    }
-  }
-  if (!edge) {
+  let empty = vec3f(3.4e38, -1.0, 0.0);
+  let window = takeRow(takeRow(takeRow(takeRow(empty, block, block.y - 1, size), block, block.y, size), block, block.y + 1, size),
+                       block, block.y + 2, size);
+  let hits = window.y >= 0.0;
+  let silhouette = hits && window.z > 0.0;
+  let step = hits && window.y - window.x > EDGE_DISTANCE_JUMP * window.x;
+  if (!silhouette && !step) {
     return;
   }
   let index = atomicAdd(&edgeWriter.vertexCount, 6u) / 6u;

@@ -1,6 +1,8 @@
 // Anti-aliasing against a 16×16-supersampled float64 reference of the mask view's coverage, on
 // five scenes: the mean coverage error over edge pixels (reference coverage strictly between 0
-// and 1) must drop at least 4× with aa=1, and no pixel may be off by more than 1/4.
+// and 1) must drop at least 4× with aa=1, and no pixel may be off by more than 1/4. The shaded
+// colour of the same edge pixels is held to the same targets against the shaded picture rendered
+// 8×8 larger without anti-aliasing and averaged down in linear light.
 
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { ReferenceScene } from '../oracles/reference-tracer';
@@ -88,6 +90,99 @@ describe('anti-aliasing coverage', () => {
   }
 
   it('caused no page or console errors', () => {
+    expect(app.problems).toEqual([]);
+  });
+});
+
+/** sRGB byte to linear light and back (IEC 61966-2-1). */
+const toLinear = (byte: number) => {
+  const c = byte / 255;
+  return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
+};
+
+/** The shaded picture of `s` at `factor`× its size without anti-aliasing, averaged down in linear light. */
+async function shadedReference(s: (typeof SCENES)[number], extra: Record<string, string>, factor: number) {
+  const size = `${SIZE[0] * factor}x${SIZE[1] * factor}`;
+  await app.page.evaluate((p) => window.torusApp.set(p), {
+    ...referenceSceneParams(s),
+    ...extra,
+    view: 'shaded',
+    aa: '0',
+    size,
+  });
+  const big = await readCanvas(app.page);
+  const out = new Float64Array(SIZE[0] * SIZE[1] * 3);
+  for (let y = 0; y < big.height; y++) {
+    for (let x = 0; x < big.width; x++) {
+      const at = (Math.floor(y / factor) * SIZE[0] + Math.floor(x / factor)) * 3;
+      for (let c = 0; c < 3; c++)
+        out[at + c] = (out[at + c] ?? 0) + toLinear(big.data[(y * big.width + x) * 4 + c] ?? 0);
+    }
+  }
+  const encode = (l: number) => (l <= 0.0031308 ? 12.92 * l : 1.055 * l ** (1 / 2.4) - 0.055);
+  return out.map((sum) => encode(sum / (factor * factor)));
+}
+
+const colourRows: string[] = [];
+afterAll(() => {
+  if (colourRows.length)
+    console.log(
+      `\nAnti-aliasing: shaded colour at edge pixels against the 8×8 supersampled picture\n${colourRows.join('\n')}`,
+    );
+});
+
+describe('anti-aliasing of the shaded colour', () => {
+  const cases: { s: (typeof SCENES)[number]; extra: Record<string, string> }[] = [
+    { s: SCENES[0]!, extra: { texture: '0' } },
+    { s: SCENES[1]!, extra: { texture: '0', light: '200,20', lightFrame: 'world' } },
+    { s: SCENES[3]!, extra: { texture: '1', filter: 'trilinear' } },
+  ];
+  for (const { s, extra } of cases) {
+    it(`${s.name} (${Object.entries(extra)
+      .map(([k, v]) => `${k}=${v}`)
+      .join(' ')}): colour error at edges down at least 4×, no pixel off by more than 1/4`, async () => {
+      const reference = renderCoverageReference(s);
+      const colour = await shadedReference(s, extra, 8);
+      const shaded = async (aa: boolean) => {
+        await app.page.evaluate((p) => window.torusApp.set(p), {
+          ...referenceSceneParams(s),
+          ...extra,
+          view: 'shaded',
+          aa: aa ? '1' : '0',
+        });
+        const image = await readCanvas(app.page);
+        saveScreenshot(`aa-colour-${s.name}-${aa ? 'on' : 'off'}`, image);
+        return image;
+      };
+      const score = (image: Awaited<ReturnType<typeof shaded>>) => {
+        let sum = 0;
+        let edges = 0;
+        let worst = 0;
+        for (let k = 0; k < reference.length; k++) {
+          const cover = reference[k] ?? 0;
+          if (cover <= 0 || cover >= 1) continue;
+          let error = 0;
+          for (let c = 0; c < 3; c++)
+            error = Math.max(error, Math.abs((image.data[k * 4 + c] ?? 0) / 255 - (colour[k * 3 + c] ?? 0)));
+          sum += error;
+          edges++;
+          worst = Math.max(worst, error);
+        }
+        return { mean: sum / Math.max(1, edges), worst, edges };
+      };
+      const before = score(await shaded(false));
+      const after = score(await shaded(true));
+      colourRows.push(
+        `${s.name}: ${after.edges} edge pixels; mean ${before.mean.toFixed(3)} → ${after.mean.toFixed(3)} (${(before.mean / after.mean).toFixed(1)}×); max ${before.worst.toFixed(3)} → ${after.worst.toFixed(3)}`,
+      );
+      expect(after.edges).toBeGreaterThan(50);
+      expect(before.mean / after.mean).toBeGreaterThanOrEqual(4);
+      expect(after.worst).toBeLessThanOrEqual(0.25);
+    });
+  }
+
+  it('caused no page or console errors', async () => {
+    await app.page.evaluate((p) => window.torusApp.set(p), { size: `${SIZE[0]}x${SIZE[1]}`, view: 'mask' });
     expect(app.problems).toEqual([]);
   });
 });
