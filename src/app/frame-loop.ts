@@ -33,6 +33,7 @@ export class FrameLoop {
   private lastMoving = false;
   private reducedOnScreen = false;
   private serial: Promise<unknown> = Promise.resolve();
+  private queued = 0;
 
   constructor(
     private readonly source: FrameSource,
@@ -53,10 +54,16 @@ export class FrameLoop {
     return this.scheduled || this.inFlight;
   }
 
+  /** No loop frame scheduled or drawing, and no task queued or running. */
+  get idle(): boolean {
+    return !this.busy && this.queued === 0;
+  }
+
   /** Runs `task` after every task queued before it, whether those succeeded or not. */
   enqueue<T>(task: () => Promise<T>): Promise<T> {
+    this.queued += 1;
     const run = this.serial.then(task, task);
-    this.serial = run.catch(() => undefined);
+    this.serial = run.catch(() => undefined).finally(() => (this.queued -= 1));
     return run;
   }
 

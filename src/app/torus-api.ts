@@ -19,6 +19,8 @@ export interface TorusAppApi {
   readonly debug: {
     /** Frames submitted to the GPU since the page loaded. */
     frameCount(): number;
+    /** No frame scheduled, no GPU task queued, no device rebuild: what tests wait for before idling. */
+    idle(): boolean;
     /** The render scale and anti-aliasing the animation loop drew its last frame with. */
     loopQuality(): { scale: number; antialias: boolean };
     /**
@@ -73,6 +75,7 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
     state: () => app.describe(),
     debug: {
       frameCount: () => app.frameCount,
+      idle: () => app.idle,
       loopQuality: () => ({ ...app.loopQuality }),
       peerFrame: async () => {
         await ready;

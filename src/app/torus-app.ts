@@ -155,6 +155,11 @@ export class TorusApp {
     return this.submittedFrames;
   }
 
+  /** No frame scheduled, no GPU task queued, no device rebuild (a change still loading may yet ask). */
+  get idle(): boolean {
+    return this.loop.idle && this.recovery === null;
+  }
+
   /** Largest picture side the device can render (for exports). */
   get maxImageSize(): number {
     return this.gpu?.maxTextureSize ?? MAX_CANVAS_SIZE;
