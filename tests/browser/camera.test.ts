@@ -7,6 +7,7 @@ import { orbitPose } from '../../src/scene/orbit';
 import type { Vec3 } from '../../src/math/vec3';
 import { appState, afterTwoFrames, BrowserSession, type AppPage } from './support/browser-session';
 import { readCanvas } from './support/images';
+import { waitInPage } from './support/waits';
 
 let session: BrowserSession;
 let app: AppPage;
@@ -84,7 +85,7 @@ describe('camera', () => {
     await app.page.mouse.click(x, y, { count: 2 });
     await afterTwoFrames(app.page);
     // The address follows a moment later (it is replaced at most every 200 ms).
-    await app.page.waitForFunction(() => !new URLSearchParams(location.search).has('eye'), { timeout: 5000 });
+    await waitInPage(app.page, 'the address to drop eye', () => !new URLSearchParams(location.search).has('eye'), []);
     const fitted = orbitPose(await eyeOf(app.page), [0, 0, 0]);
     expect(fitted.azimuth).toBeCloseTo(0, 6);
     expect(fitted.elevation).toBeCloseTo((Math.atan2(0.55, 1) * 180) / Math.PI, 6);

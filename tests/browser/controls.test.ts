@@ -8,6 +8,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession, type AppPage } from './support/browser-session';
 import { CHANNEL_TOLERANCE, GOLDEN_DIR, OUTLIER_FRACTION, saveScreenshot } from './support/golden';
 import { compareImages, readCanvas, readPng } from './support/images';
+import { pollUntil } from './support/waits';
 
 let session: BrowserSession;
 let app: AppPage;
@@ -21,18 +22,25 @@ afterAll(async () => {
   await session?.close();
 });
 
-/** Waits until the canvas shows the golden `name` (the change may need a texture to load). */
+/**
+ * Waits until the canvas shows the golden `name`: the change a key or click makes may need a
+ * texture to load first, and nothing in the page says when it is in place but the picture itself.
+ */
 async function expectPicture(page: Page, name: string): Promise<void> {
   const expected = readPng(resolve(GOLDEN_DIR, `${name}.png`));
   const allowed = Math.floor(OUTLIER_FRACTION * expected.width * expected.height);
   let differing = Number.POSITIVE_INFINITY;
-  for (let attempt = 0; attempt < 100 && differing > allowed; attempt++) {
-    const image = await readCanvas(page);
-    differing = compareImages(image, expected, CHANNEL_TOLERANCE).differing;
-    if (differing > allowed) await new Promise((r) => setTimeout(r, 100));
-    else saveScreenshot(`controls-${name}`, image);
-  }
-  expect(differing, `picture after the interaction vs golden ${name}`).toBeLessThanOrEqual(allowed);
+  await pollUntil(
+    page,
+    `the picture to match golden ${name}`,
+    async () => {
+      const image = await readCanvas(page);
+      differing = compareImages(image, expected, CHANNEL_TOLERANCE).differing;
+      if (differing <= allowed) saveScreenshot(`controls-${name}`, image);
+      return differing <= allowed;
+    },
+    () => `${differing} pixels differ, ${allowed} allowed`,
+  );
 }
 
 const pressed = (page: Page) => page.$eval('#texture', (b) => b.getAttribute('aria-pressed'));

@@ -1,10 +1,13 @@
 // What frames cost the machine beyond their pixels: with nothing animating and nothing changing
 // the app submits no GPU work at all, and drawing frames creates no GPU objects. Both are counted
-// by wrapping the WebGPU prototypes before the page's script runs.
+// by wrapping the WebGPU prototypes before the page's script runs. Each test first waits for the
+// state it needs (the loop gone idle, frames drawn); only "nothing over 2 s of idle" is timed, a
+// bound that holds however slow the machine is.
 
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession } from './support/browser-session';
+import { waitForFrames, waitForIdle, waitInPage } from './support/waits';
 
 const CREATORS = [
   'createBuffer',
@@ -53,7 +56,10 @@ const creations = (c: Record<string, number>) =>
   Object.entries(c)
     .filter(([name]) => name !== 'submit')
     .reduce((n, [, v]) => n + v, 0);
-const sleep = (ms: number) => new Promise((done) => setTimeout(done, ms));
+/** Resolves after `ms` of idle time, over which the app must submit nothing. */
+const idleFor = (ms: number) => new Promise((done) => setTimeout(done, ms));
+const IDLE_MS = 2000;
+const frameCount = (page: Page) => page.evaluate(() => window.torusApp.debug.frameCount());
 
 let session: BrowserSession;
 beforeAll(async () => {
@@ -64,9 +70,9 @@ afterAll(async () => session?.close());
 describe('render on demand', () => {
   it('submits no GPU work over 2 s of idle with animate=0', async () => {
     const app = await session.open('size=128x128&animate=0', { beforeNavigation: instrument });
-    await sleep(300);
+    await waitForIdle(app.page);
     const before = await counts(app.page);
-    await sleep(2000);
+    await idleFor(IDLE_MS);
     const after = await counts(app.page);
     expect(before.submit, 'the first frame was submitted').toBeGreaterThan(0);
     expect(after.submit - before.submit).toBe(0);
@@ -77,13 +83,13 @@ describe('render on demand', () => {
   it('animates, then submits nothing once paused', async () => {
     const app = await session.open('size=96x96', { beforeNavigation: instrument });
     const start = await counts(app.page);
-    await sleep(700);
+    await waitForFrames(app.page, await frameCount(app.page), 4);
     const running = await counts(app.page);
     expect(running.submit - start.submit, 'frames while animating').toBeGreaterThan(3);
     await app.page.evaluate(() => window.torusApp.set({ animate: '0' }));
-    await sleep(300);
+    await waitForIdle(app.page);
     const paused = await counts(app.page);
-    await sleep(2000);
+    await idleFor(IDLE_MS);
     expect((await counts(app.page)).submit - paused.submit).toBe(0);
     expect(app.problems).toEqual([]);
     await app.page.close();
@@ -106,15 +112,13 @@ describe('no per-frame allocation', () => {
 
   it('creates no GPU object over 100 frames of the animation loop', async () => {
     const app = await session.open('size=96x96', { beforeNavigation: instrument });
-    await sleep(300);
+    // Warm-up: the loop's first frames may make what later frames reuse.
+    await waitForFrames(app.page, await frameCount(app.page), 2);
     const before = await counts(app.page);
-    const frames = await app.page.evaluate(async () => {
-      const start = window.torusApp.debug.frameCount();
-      while (window.torusApp.debug.frameCount() - start < 100) await new Promise((r) => setTimeout(r, 20));
-      return window.torusApp.debug.frameCount() - start;
-    });
+    const start = await frameCount(app.page);
+    await waitForFrames(app.page, start, 100);
     const after = await counts(app.page);
-    expect(frames).toBeGreaterThanOrEqual(100);
+    expect((await frameCount(app.page)) - start).toBeGreaterThanOrEqual(100);
     expect(creations(after) - creations(before), JSON.stringify({ before, after })).toBe(0);
     expect(app.problems).toEqual([]);
     await app.page.close();
@@ -124,9 +128,12 @@ describe('no per-frame allocation', () => {
 describe('frame-time display', () => {
   it('shows GPU milliseconds and frames per second while animating, beside the canvas', async () => {
     const app = await session.open('size=96x96&stats=1');
-    await app.page.waitForFunction(() => /\d fps/.test(document.querySelector('#frame-stats')?.textContent ?? ''), {
-      timeout: 10_000,
-    });
+    await waitInPage(
+      app.page,
+      'the frame-time display to show frames per second',
+      () => /\d fps/.test(document.querySelector('#frame-stats')?.textContent ?? ''),
+      [],
+    );
     const text = await app.page.$eval('#frame-stats', (el) => el.textContent ?? '');
     expect(text).toMatch(/^(GPU|frame) \d+\.\d ms · \d+ fps$/);
     const overlaps = await app.page.evaluate(() => {
@@ -136,9 +143,12 @@ describe('frame-time display', () => {
     });
     expect(overlaps).toBe(false);
     await app.page.evaluate(() => window.torusApp.set({ animate: '0' }));
-    await app.page.waitForFunction(() => /idle/.test(document.querySelector('#frame-stats')?.textContent ?? ''), {
-      timeout: 10_000,
-    });
+    await waitInPage(
+      app.page,
+      'the frame-time display to say idle',
+      () => /idle/.test(document.querySelector('#frame-stats')?.textContent ?? ''),
+      [],
+    );
     expect(app.problems).toEqual([]);
     await app.page.close();
   });

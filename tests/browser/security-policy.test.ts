@@ -1,10 +1,13 @@
 // The production page's Content-Security-Policy: its meta tag allows only the page's own scripts
 // (no inline script, no eval), nothing the app loads while it draws, changes texture or pattern
-// breaks it, and it is enforced: an inline script injected into the page does not run.
+// breaks it, and it is enforced: an inline script injected into the page does not run. Violations
+// arrive as queued events: a test provokes one last, marked violation and waits for it, so that
+// every violation before it has arrived too.
 
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession, type AppPage } from './support/browser-session';
+import { pollUntil, waitInPage } from './support/waits';
 
 interface Violation {
   readonly directive: string;
@@ -34,8 +37,39 @@ async function recordViolations(page: Page, consoleLines: string[]): Promise<voi
 const violations = (page: Page): Promise<Violation[]> =>
   page.evaluate(() => [...(window as unknown as { cspViolations: Violation[] }).cspViolations]);
 
-/** Violation events are queued as tasks: give them time to arrive. */
-const settle = (page: Page): Promise<void> => page.evaluate(() => new Promise<void>((done) => setTimeout(done, 300)));
+/** Images from an origin the policy does not allow: each call's marked last violation. */
+const SENTINEL_CONSOLE = /sentinel\.invalid/;
+let sentinels = 0;
+
+/**
+ * Provokes a sentinel violation and waits until both its event and its console line have come;
+ * returns the violations and the CSP console lines that came before it.
+ */
+async function violationsBeforeSentinel(page: Page): Promise<{ events: Violation[]; console: string[] }> {
+  const sentinel = `http://sentinel.invalid/${++sentinels}.png`;
+  await page.evaluate((url) => {
+    new Image().src = url;
+  }, sentinel);
+  await waitInPage(
+    page,
+    `the violation event for ${sentinel}`,
+    (url: string) => (window as unknown as { cspViolations: Violation[] }).cspViolations.some((v) => v.blocked === url),
+    [sentinel],
+  );
+  await pollUntil(page, `the console line for ${sentinel}`, () =>
+    Promise.resolve(cspConsole.some((line) => line.includes(sentinel))),
+  );
+  const events = await violations(page);
+  const lines = cspConsole.splice(0);
+  const last = events.findIndex((v) => v.blocked === sentinel);
+  return {
+    events: events.slice(0, last),
+    console: lines.slice(
+      0,
+      lines.findIndex((l) => l.includes(sentinel)),
+    ),
+  };
+}
 
 /** Directive name → its source list, as the meta tag states them. */
 function directives(policy: string): Map<string, string[]> {
@@ -53,7 +87,10 @@ const cspConsole: string[] = [];
 
 beforeAll(async () => {
   session = await BrowserSession.start();
-  app = await session.open('size=64x64&animate=0', { beforeNavigation: (page) => recordViolations(page, cspConsole) });
+  app = await session.open('size=64x64&animate=0', {
+    beforeNavigation: (page) => recordViolations(page, cspConsole),
+    expectedConsole: [SENTINEL_CONSOLE],
+  });
 });
 afterAll(async () => session?.close());
 
@@ -121,9 +158,9 @@ describe('content security policy', () => {
     await page.click('#texture');
     await page.select('#pattern', 'waves');
     await page.evaluate(() => window.torusApp.frame());
-    await settle(page);
-    expect(await violations(page)).toEqual([]);
-    expect(cspConsole).toEqual([]);
+    const before = await violationsBeforeSentinel(page);
+    expect(before.events).toEqual([]);
+    expect(before.console).toEqual([]);
     expect(app.problems).toEqual([]);
   });
 
@@ -131,6 +168,7 @@ describe('content security policy', () => {
     const { page } = app;
     app.expectConsole(CSP_CONSOLE);
     const before = (await violations(page)).length;
+    cspConsole.length = 0;
     await page.evaluate(() => {
       const script = document.createElement('script');
       script.textContent = 'window.__inlineRan = 1';
@@ -144,15 +182,21 @@ describe('content security policy', () => {
       // compiles it as the page's own code.
       (setTimeout as (code: string, ms: number) => number)('window.__evalRan = 1', 0);
     });
-    await settle(page);
+    await waitInPage(
+      page,
+      'three violations for the injected code',
+      (count: number) => (window as unknown as { cspViolations: Violation[] }).cspViolations.length >= count,
+      [before + 3],
+    );
+    const refused = await violationsBeforeSentinel(page);
     const ran = await page.evaluate(() => {
       const flags = window as unknown as { __inlineRan?: number; __handlerRan?: number; __evalRan?: number };
       return { inline: flags.__inlineRan, handler: flags.__handlerRan, eval: flags.__evalRan };
     });
     expect(ran, 'injected code that ran').toEqual({ inline: undefined, handler: undefined, eval: undefined });
-    const refused = (await violations(page)).slice(before);
-    expect(refused.map((v) => v.directive).sort()).toEqual(['script-src', 'script-src-attr', 'script-src-elem']);
-    expect(refused.map((v) => v.blocked).sort()).toEqual(['eval', 'inline', 'inline']);
-    expect(cspConsole, 'the console names the policy for each refusal').toHaveLength(3);
+    const injected = refused.events.slice(before);
+    expect(injected.map((v) => v.directive).sort()).toEqual(['script-src', 'script-src-attr', 'script-src-elem']);
+    expect(injected.map((v) => v.blocked).sort()).toEqual(['eval', 'inline', 'inline']);
+    expect(refused.console, 'the console names the policy for each refusal').toHaveLength(3);
   });
 });

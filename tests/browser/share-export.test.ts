@@ -2,13 +2,14 @@
 // entries), "Copy link" copies a link that reproduces the picture exactly, and "Save PNG" saves
 // the picture at the canvas size (pixel-identical) or larger, with progress.
 
-import { existsSync, mkdirSync, readdirSync, rmSync } from 'node:fs';
+import { mkdirSync, readdirSync, rmSync } from 'node:fs';
 import { resolve } from 'node:path';
-import type { Page } from 'puppeteer-core';
+import type { CDPSession } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession, type AppPage } from './support/browser-session';
 import { OUTPUT_DIR } from './support/golden';
 import { compareImages, readCanvas, readPng } from './support/images';
+import { waitForEvent, waitInPage } from './support/waits';
 
 let session: BrowserSession;
 let app: AppPage;
@@ -25,17 +26,39 @@ beforeAll(async () => {
 });
 afterAll(async () => session?.close());
 
-const settle = (_page: Page, ms = 350) => new Promise((r) => setTimeout(r, ms));
+/** Downloads by file name, each settled when Chromium reports it complete (Browser.downloadProgress). */
+function watchDownloads(client: CDPSession): (name: string) => Promise<string> {
+  const names = new Map<string, string>();
+  const completed = new Map<string, { promise: Promise<string>; done: (path: string) => void }>();
+  const entry = (name: string) => {
+    let found = completed.get(name);
+    if (!found) {
+      let done: (path: string) => void = () => undefined;
+      const promise = new Promise<string>((settle) => (done = settle));
+      found = { promise, done };
+      completed.set(name, found);
+    }
+    return found;
+  };
+  client.on('Browser.downloadWillBegin', (event) => names.set(event.guid, event.suggestedFilename));
+  client.on('Browser.downloadProgress', (event) => {
+    const name = names.get(event.guid);
+    if (event.state === 'completed' && name) entry(name).done(resolve(downloads, name));
+  });
+  return (name) => entry(name).promise;
+}
+let downloaded: (name: string) => Promise<string>;
 
+/** Waits until the download `name` is complete on disk; its path. */
 async function waitForFile(name: string): Promise<string> {
-  const path = resolve(downloads, name);
-  for (let k = 0; k < 300 && !existsSync(path); k++) await new Promise((r) => setTimeout(r, 100));
-  if (!existsSync(path)) {
+  try {
+    return await waitForEvent(`the download ${name} to complete`, downloaded(name), 180_000);
+  } catch (error) {
     const said = await app.page.$eval('#status', (s) => s.textContent);
-    throw new Error(`no download ${name}; found ${readdirSync(downloads).join(', ')}; the page said ${said}`);
+    throw new Error(`${(error as Error).message} Found ${readdirSync(downloads).join(', ')}; the page said ${said}`, {
+      cause: error,
+    });
   }
-  await new Promise((r) => setTimeout(r, 200));
-  return path;
 }
 
 describe('the address', () => {
@@ -43,10 +66,13 @@ describe('the address', () => {
     const length = await app.page.evaluate(() => history.length);
     for (const fov of ['30', '35', '40']) await app.page.evaluate((f) => window.torusApp.set({ fov: f }), fov);
     await app.page.evaluate(() => window.torusApp.set({ pattern: 'waves', light: '120,25' }));
-    // The address follows within a moment (it is replaced at most every 200 ms).
-    await app.page.waitForFunction(() => new URLSearchParams(location.search).get('light') === '120,25', {
-      timeout: 5000,
-    });
+    // The address follows a moment later (it is replaced at most every 200 ms).
+    await waitInPage(
+      app.page,
+      'the address to carry light=120,25',
+      () => new URLSearchParams(location.search).get('light') === '120,25',
+      [],
+    );
     const query = new URLSearchParams(await app.page.evaluate(() => location.search));
     expect(query.get('fov')).toBe('40');
     expect(query.get('pattern')).toBe('waves');
@@ -57,13 +83,17 @@ describe('the address', () => {
 
 describe('Copy link', () => {
   it('copies a link that reproduces the paused picture exactly', async () => {
-    await settle(app.page, 600);
     // A fixed drawing buffer: the notices and status line may move the page's layout.
     await app.page.evaluate(() =>
       window.torusApp.set({ animate: '0', eye: '2.1,1.7,3.2', texture: '1', spinSpeed: '31', size: '400x300' }),
     );
     await app.page.click('#copy-link');
-    await settle(app.page, 100);
+    await waitInPage(
+      app.page,
+      'the status line to say the link was copied',
+      () => /Link copied|Copy the link/.test(document.querySelector('#status')?.textContent ?? ''),
+      [],
+    );
     const link = await app.page.evaluate(() => navigator.clipboard.readText());
     expect(link).toMatch(/^http:\/\/127\.0\.0\.1:\d+\/torus-tracer\/\?/);
     expect(await app.page.$eval('#status', (s) => s.textContent)).toMatch(/Link copied.*built-in patterns only/);
@@ -81,7 +111,12 @@ describe('Save PNG', () => {
     rmSync(downloads, { recursive: true, force: true });
     mkdirSync(downloads, { recursive: true });
     const client = await session.browser.target().createCDPSession();
-    await client.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+    downloaded = watchDownloads(client);
+    await client.send('Browser.setDownloadBehavior', {
+      behavior: 'allow',
+      downloadPath: downloads,
+      eventsEnabled: true,
+    });
   });
 
   it('saves the canvas-size picture, identical to the canvas', async () => {

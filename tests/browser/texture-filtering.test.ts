@@ -15,6 +15,7 @@ import { OUTPUT_DIR, ROOT_DIR, saveScreenshot } from './support/golden';
 import { compareImages, readCanvas, writePng, type Image } from './support/images';
 import { imageFixtures } from './support/image-files';
 import { readTexture, renderTexturedReference, type TexturedReference } from './support/texture-reference';
+import { waitInPage } from './support/waits';
 
 const LIGHT = [30, 40] as const;
 const SIZE = [160, 120] as const;
@@ -130,7 +131,12 @@ describe('no seam where u or v wraps', () => {
   beforeAll(async () => {
     smooth = readTexture(files.smooth);
     await (await app.page.$('input#image-file'))!.uploadFile(files.smooth);
-    await app.page.waitForFunction(() => window.torusApp.state().pattern === 'image-1');
+    await waitInPage(
+      app.page,
+      'the smooth test image to be chosen',
+      () => window.torusApp.state().pattern === 'image-1',
+      [],
+    );
   });
 
   for (const view of SEAM_VIEWS) {

@@ -9,6 +9,7 @@ import { appState, BrowserSession, type AppPage } from './support/browser-sessio
 import { saveScreenshot } from './support/golden';
 import { pixelAt, readCanvas, type Image } from './support/images';
 import { hugePng, imageFixtures, pngBytes } from './support/image-files';
+import { waitInPage } from './support/waits';
 
 let session: BrowserSession;
 let app: AppPage;
@@ -27,14 +28,22 @@ async function upload(page: Page, path: string): Promise<void> {
   await input.uploadFile(path);
 }
 
-/** Waits until `check` holds (the app decodes images asynchronously). */
-async function until(check: () => Promise<boolean>, what: string): Promise<void> {
-  for (let k = 0; k < 100; k++) {
-    if (await check()) return;
-    await new Promise((r) => setTimeout(r, 100));
-  }
-  throw new Error(`timed out waiting for ${what}`);
-}
+/** Waits until the app has chosen the pattern `name` (it decodes images asynchronously). */
+const untilPattern = (page: Page, name: string, what: string) =>
+  waitInPage(page, what, (wanted: string) => window.torusApp.state().pattern === wanted, [name]);
+
+/** Waits until a notice matching `pattern` is shown. */
+const untilNotice = (page: Page, pattern: RegExp, timeoutMs?: number) =>
+  waitInPage(
+    page,
+    `a notice matching ${pattern}`,
+    (source: string, flags: string) =>
+      [...document.querySelectorAll('#notices li span')].some((n) =>
+        new RegExp(source, flags).test(n.textContent ?? ''),
+      ),
+    [pattern.source, pattern.flags],
+    timeoutMs,
+  );
 
 function countColour(image: Image, match: (rgb: [number, number, number]) => boolean): number {
   let n = 0;
@@ -52,7 +61,7 @@ const greenish = ([r, g, b]: [number, number, number]) => g > 90 && g > 2 * r &&
 describe('a good image', () => {
   it('joins the pattern menu and shows on the torus', async () => {
     await upload(app.page, files.good);
-    await until(async () => (await appState(app.page)).pattern === 'image-1', 'the image to be chosen');
+    await untilPattern(app.page, 'image-1', 'the image to be chosen');
     const options = await app.page.$$eval('#pattern option', (list) => list.map((o) => o.textContent));
     expect(options).toEqual(['Checkered', 'Geometric', 'Waves', 'stripes.png']);
     expect(await app.page.$eval('#pattern', (s) => (s as HTMLSelectElement).value)).toBe('image-1');
@@ -77,7 +86,7 @@ describe('images that cannot be used', () => {
       const pattern = (await appState(app.page)).pattern;
       const count = (await notices(app.page)).length;
       await upload(app.page, files[key]);
-      await until(async () => (await notices(app.page)).some((n) => message.test(n)), `a notice matching ${message}`);
+      await untilNotice(app.page, message);
       expect((await notices(app.page)).length).toBeGreaterThan(Math.min(count, 3));
       expect((await appState(app.page)).pattern).toBe(pattern);
       const after = await readCanvas(app.page);
@@ -94,7 +103,7 @@ describe('images that cannot be used', () => {
 describe('an image wider than the GPU allows', () => {
   it('is scaled down to fit, and says so', async () => {
     await upload(app.page, files.wide);
-    await until(async () => (await appState(app.page)).pattern === 'image-2', 'the wide image to be chosen');
+    await untilPattern(app.page, 'image-2', 'the wide image to be chosen');
     expect((await notices(app.page)).join('\n')).toMatch(
       /9000×8, larger than this GPU allows \(8192\); it was scaled down/,
     );
@@ -106,10 +115,8 @@ describe('a 16000 × 16000 PNG', () => {
     const before = (await appState(app.page)).pattern;
     const count = await app.page.$$eval('#pattern option', (list) => list.length);
     await upload(app.page, hugePng());
-    await until(
-      async () => (await notices(app.page)).some((n) => /huge-16000\.png/.test(n) || /16000×16000/.test(n)),
-      'a notice about the huge image',
-    );
+    // Decoding 256 megapixels on a busy machine's CPU can take a while.
+    await untilNotice(app.page, /huge-16000\.png|16000×16000/, 180_000);
     const said = (await notices(app.page)).join('\n');
     const pattern = (await appState(app.page)).pattern;
     console.log(
@@ -122,7 +129,7 @@ describe('a 16000 × 16000 PNG', () => {
       expect(said).toMatch(/16000×16000, larger than this GPU allows \(8192\); it was scaled down/);
     }
     await app.page.evaluate((p) => window.torusApp.set({ pattern: p }), before);
-  }, 120_000);
+  });
 });
 
 describe('drop and paste', () => {
@@ -160,14 +167,14 @@ describe('drop and paste', () => {
   it('takes an image dropped on the page', async () => {
     const name = await nextImage(app.page);
     await deliver(app.page, 'drop', 'dropped.png');
-    await until(async () => (await appState(app.page)).pattern === name, 'the dropped image');
+    await untilPattern(app.page, name, 'the dropped image to be chosen');
     expect(await app.page.$$eval('#pattern option', (list) => list.map((o) => o.textContent))).toContain('dropped.png');
   });
 
   it('takes a pasted image', async () => {
     const name = await nextImage(app.page);
     await deliver(app.page, 'paste', 'pasted.png');
-    await until(async () => (await appState(app.page)).pattern === name, 'the pasted image');
+    await untilPattern(app.page, name, 'the pasted image to be chosen');
     const image = await readCanvas(app.page);
     expect(countColour(image, greenish)).toBeGreaterThan(1000);
   });

@@ -5,6 +5,7 @@
 import { existsSync } from 'node:fs';
 import puppeteer, { type Browser, type Page } from 'puppeteer-core';
 import { startStaticServer, type StaticServer } from './static-server';
+import { reportWaits } from './waits';
 
 const WEBGPU_FLAGS = [
   '--enable-unsafe-webgpu',
@@ -39,7 +40,11 @@ export function chromiumPath(): string {
 /** What torusApp.state() reports on `page`. */
 export const appState = (page: Page) => page.evaluate(() => window.torusApp.state());
 
-/** Resolves two animation frames later, when input the page was sent has reached the app's state. */
+/**
+ * Resolves two animation frames later, when input the page was sent has reached the app's state:
+ * Chromium dispatches queued input at the start of a frame, and the controls turn it into one state
+ * change in that frame's animation callbacks. Frames, not a time: it holds on any machine.
+ */
 export const afterTwoFrames = (page: Page) =>
   page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
 
@@ -135,6 +140,7 @@ export class BrowserSession {
   }
 
   async close(): Promise<void> {
+    reportWaits();
     await this.browser.close();
     await this.server.close();
   }
