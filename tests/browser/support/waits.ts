@@ -7,7 +7,6 @@
 import { appendFileSync, mkdirSync } from 'node:fs';
 import { relative, resolve } from 'node:path';
 import type { EvaluateFunc, Page } from 'puppeteer-core';
-import { expect } from 'vitest';
 import { OUTPUT_DIR, ROOT_DIR } from './golden';
 
 /**
@@ -17,7 +16,6 @@ import { OUTPUT_DIR, ROOT_DIR } from './golden';
 export const WAIT_TIMEOUT_MS = 120_000;
 
 export interface WaitRecord {
-  readonly file: string;
   readonly what: string;
   readonly ms: number;
   readonly timeoutMs: number;
@@ -26,15 +24,10 @@ export interface WaitRecord {
 export const WAITS_LOG = resolve(OUTPUT_DIR, 'waits.jsonl');
 const records: WaitRecord[] = [];
 
-function testFile(): string {
-  const path = expect.getState().testPath;
-  return path ? relative(ROOT_DIR, path) : 'unknown';
-}
-
 async function timed<T>(what: string, timeoutMs: number, run: () => Promise<T>): Promise<T> {
   const started = Date.now();
   const value = await run();
-  records.push({ file: testFile(), what, ms: Date.now() - started, timeoutMs });
+  records.push({ what, ms: Date.now() - started, timeoutMs });
   return value;
 }
 
@@ -114,13 +107,19 @@ export function waitForEvent<T>(what: string, event: Promise<T>, timeoutMs = WAI
   });
 }
 
-/** Prints this file's waits (the slowest first) and appends them to tests/output/waits.jsonl. */
-export function reportWaits(): void {
+/**
+ * Prints this test file's waits (the slowest first) and appends them to tests/output/waits.jsonl.
+ * Vitest is imported only here, so that scripts outside it (the benchmark) can use the session.
+ */
+export async function reportWaits(): Promise<void> {
   if (records.length === 0) return;
+  const { expect } = await import('vitest');
+  const path = expect.getState().testPath;
+  const file = path ? relative(ROOT_DIR, path) : 'unknown';
   const slowest = [...records].sort((a, b) => b.ms / b.timeoutMs - a.ms / a.timeoutMs).slice(0, 3);
   const shown = slowest.map((w) => `${w.what}: ${(w.ms / 1000).toFixed(2)} s of ${w.timeoutMs / 1000} s`);
-  console.log(`waits: ${records.length} in ${records[0]?.file}; slowest ${shown.join('; ')}`);
+  console.log(`waits: ${records.length} in ${file}; slowest ${shown.join('; ')}`);
   mkdirSync(OUTPUT_DIR, { recursive: true });
-  appendFileSync(WAITS_LOG, records.map((w) => `${JSON.stringify(w)}\n`).join(''));
+  appendFileSync(WAITS_LOG, records.map((w) => `${JSON.stringify({ file, ...w })}\n`).join(''));
   records.length = 0;
 }
