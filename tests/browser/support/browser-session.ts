@@ -1,12 +1,19 @@
-// Headless Chromium with WebGPU on SwiftShader (flags from ../shared/webgpu-headless.md), driven by
-// puppeteer-core against the production build. Page errors and console errors the test did not
-// expect are collected as problems, and a test fails on any.
+// Headless Chromium with WebGPU on SwiftShader, driven by puppeteer-core against the production
+// build served from 127.0.0.1 (WebGPU needs a secure context: about:blank and file:// have no
+// navigator.gpu). Page errors and console errors the test did not expect are collected as problems,
+// and a test fails on any. Why each flag is there, and what else the harness relies on: see
+// docs/testing.md ("Headless Chromium").
 
 import { existsSync } from 'node:fs';
 import puppeteer, { type Browser, type Page } from 'puppeteer-core';
 import { startStaticServer, type StaticServer } from './static-server';
 import { reportWaits } from './waits';
 
+/**
+ * WebGPU on SwiftShader's Vulkan, presenting to a canvas. `--enable-unsafe-webgpu` alone gives an
+ * adapter but a canvas that never presents ("A valid external Instance reference no longer
+ * exists"); ANGLE must be SwiftShader too (`--use-angle=vulkan` fails to present on some runs).
+ */
 const WEBGPU_FLAGS = [
   '--enable-unsafe-webgpu',
   '--enable-features=Vulkan',
@@ -15,6 +22,7 @@ const WEBGPU_FLAGS = [
   '--enable-unsafe-swiftshader',
 ];
 
+/** No network of its own (it is closed on CI machines), no first-run work, no scrollbars in pictures. */
 const BASE_FLAGS = [
   '--no-sandbox',
   '--disable-background-networking',
@@ -48,6 +56,16 @@ export const appState = (page: Page) => page.evaluate(() => window.torusApp.stat
 export const afterTwoFrames = (page: Page) =>
   page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
 
+/** A fresh headless Chromium, with WebGPU on SwiftShader unless `webgpu` is false. */
+export function launchChromium(webgpu = true): Promise<Browser> {
+  return puppeteer.launch({
+    executablePath: chromiumPath(),
+    headless: true,
+    args: [...BASE_FLAGS, ...(webgpu ? WEBGPU_FLAGS : [])],
+    protocolTimeout: 300_000,
+  });
+}
+
 export interface AppPage {
   readonly page: Page;
   /** Unexpected page errors and console errors so far. */
@@ -76,41 +94,10 @@ export class BrowserSession {
 
   static async start(options: { webgpu?: boolean } = {}): Promise<BrowserSession> {
     const server = await startStaticServer();
-    const browser = await puppeteer.launch({
-      executablePath: chromiumPath(),
-      headless: true,
-      args: [...BASE_FLAGS, ...(options.webgpu === false ? [] : WEBGPU_FLAGS)],
-      protocolTimeout: 300_000,
-    });
-    const session = new BrowserSession(browser, server);
-    if (options.webgpu !== false) await session.warmUpWebGpu();
-    return session;
-  }
-
-  /**
-   * The first WebGPU page of a fresh Chromium sometimes gets no adapter ("A valid external Instance
-   * reference no longer exists"); later pages are fine. Get one working device before any test.
-   */
-  private async warmUpWebGpu(): Promise<void> {
-    const outcomes: string[] = [];
-    for (let attempt = 0; attempt < 5; attempt++) {
-      const page = await this.browser.newPage();
-      await page.goto(`${this.server.url}favicon.svg`);
-      const outcome = await page.evaluate(async () => {
-        try {
-          const adapter = await navigator.gpu?.requestAdapter();
-          if (!adapter) return 'no adapter';
-          (await adapter.requestDevice()).destroy();
-          return 'ok';
-        } catch (error) {
-          return String(error);
-        }
-      });
-      await page.close();
-      if (outcome === 'ok') return;
-      outcomes.push(outcome);
-    }
-    throw new Error(`WebGPU is unavailable in headless Chromium: ${outcomes.join('; ')}`);
+    const browser = await launchChromium(options.webgpu !== false);
+    // No warm-up page: the app retries a GPU process that answers late (src/gpu/gpu-context.ts),
+    // and fresh launches opening the app first started cleanly (docs/reliability.md).
+    return new BrowserSession(browser, server);
   }
 
   url(query = ''): string {
@@ -140,7 +127,7 @@ export class BrowserSession {
   }
 
   async close(): Promise<void> {
-    reportWaits();
+    await reportWaits();
     await this.browser.close();
     await this.server.close();
   }
