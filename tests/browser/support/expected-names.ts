@@ -3,7 +3,8 @@
 // case-sensitive), else the value they had. Numbers and vectors are left to stateViolations: their
 // cross rules (r falling back, eye = target) allow more than one outcome.
 
-import { CHOICE_NAMES, SWITCH_NAMES, type ReportedState } from './valid-state';
+import { CHOICE_NAMES, SWITCH_NAMES } from './contract-names';
+import type { ReportedState } from './valid-state';
 
 /** A name and the text it carries; null where the value is not text or a number (not checked). */
 export type TextEntry = readonly [name: string, text: string | null];

@@ -2,8 +2,10 @@
 // mostly known names with values at, inside and past their ranges, mixed with wrong types, wrong
 // names and the hostile texts of ./hostile-values. A set travels into the page as WireValues (so
 // that NaN, -0 and non-string types survive) for torusApp.set(), or renders as a raw query string.
+// Names and choices are the oracle's own (./contract-names), never the app's.
 
 import type { Random } from '../../support/random';
+import { CHOICE_NAMES, NUMBER_NAMES, PARAMETER_NAMES, SWITCH_NAMES } from './contract-names';
 import { logUniform, uniform } from '../../support/random';
 import {
   EXTREME_NUMBERS,
@@ -30,16 +32,6 @@ export interface HostileSet {
   readonly entries: readonly Entry[];
 }
 
-const NUMBER_NAMES = ['R', 'r', 'fov', 'tilt', 'spin', 'spinSpeed', 'tiltSpeed', 'lightSpeed', 'shininess'] as const;
-const CHOICES: Record<string, readonly string[]> = {
-  view: ['shaded', 'normal', 'mask', 'uv', 'depth'],
-  pattern: ['checkered', 'geometric', 'waves'],
-  filter: ['nearest', 'linear', 'trilinear', 'anisotropic'],
-  lightFrame: ['object', 'world'],
-  solver: ['robust', 'classic'],
-};
-const SWITCH_NAMES = ['texture', 'aa', 'animate', 'stats', 'specular', 'shadows'];
-const KNOWN_NAMES = [...NUMBER_NAMES, 'eye', 'target', 'light', 'size', ...Object.keys(CHOICES), ...SWITCH_NAMES];
 const OTHER_VALUES: readonly OtherValue[] = [
   'null',
   'undefined',
@@ -136,7 +128,7 @@ function plausibleSize(random: Random): string {
 }
 
 function choiceValue(random: Random, name: string): WireValue {
-  const allowed = CHOICES[name] ?? [];
+  const allowed = CHOICE_NAMES[name] ?? [];
   const choice = pick(random, allowed);
   const variants = [
     choice,
@@ -144,7 +136,7 @@ function choiceValue(random: Random, name: string): WireValue {
     ` ${choice} `,
     choice.toUpperCase(),
     choice.charAt(0).toUpperCase() + choice.slice(1),
-    pick(random, Object.values(CHOICES).flat()),
+    pick(random, Object.values(CHOICE_NAMES).flat()),
     `${choice}\u200b`,
     `${choice},${choice}`,
   ];
@@ -191,14 +183,14 @@ export function valueFor(random: Random, name: string): WireValue {
     );
   }
   if (name === 'size') return random() < 0.9 ? text(plausibleSize(random)) : number(48);
-  if (Object.hasOwn(CHOICES, name)) return choiceValue(random, name);
+  if (Object.hasOwn(CHOICE_NAMES, name)) return choiceValue(random, name);
   if (SWITCH_NAMES.includes(name)) return switchValue(random);
   return text(hostileText(random));
 }
 
 function randomName(random: Random): string {
   const roll = random();
-  if (roll < 0.85) return pick(random, KNOWN_NAMES);
+  if (roll < 0.85) return pick(random, PARAMETER_NAMES);
   if (roll < 0.97) return pick(random, STRANGE_NAMES);
   return random() < 0.5 ? longText(random) : pick(random, MARKUP);
 }
@@ -268,9 +260,9 @@ export function hostileSet(random: Random): HostileSet {
   const shapeRoll = random();
   if (shapeRoll < 0.02) return { shape: pick(random, ['null', 'text', 'number', 'array'] as const), entries: [] };
   const entries: Entry[] = random() < 0.25 ? pairedEntries(random) : [];
-  const count = random() < 0.05 ? KNOWN_NAMES.length : between(random, 0, 5);
+  const count = random() < 0.05 ? PARAMETER_NAMES.length : between(random, 0, 5);
   for (let k = 0; k < count; k++) {
-    const name = count === KNOWN_NAMES.length ? (KNOWN_NAMES[k] ?? 'R') : randomName(random);
+    const name = count === PARAMETER_NAMES.length ? (PARAMETER_NAMES[k] ?? 'R') : randomName(random);
     entries.push([name, valueFor(random, name)]);
   }
   return { shape: 'object', entries };
@@ -307,7 +299,7 @@ const encode = (t: string): string => encodeURIComponent(wellFormed(t));
  */
 export function hostileQuery(random: Random, options: { long?: boolean } = {}): string {
   const entries = [...hostileSet(random).entries];
-  if (options.long) entries.push([pick(random, KNOWN_NAMES), text(longText(random))]);
+  if (options.long) entries.push([pick(random, PARAMETER_NAMES), text(longText(random))]);
   const pieces = entries.map(([name, value]) => {
     const raw = wireText(value);
     return random() < 0.8

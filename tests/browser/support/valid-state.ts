@@ -1,29 +1,13 @@
 // The scene contract's ranges, checked on what torusApp.state() reports (URL names, value strings):
 // each value one a URL may carry, and the rules between them (r < R, r ≥ 1e-4·R, eye ≠ target).
-// Written from ../shared/scene-contract.md and the README's table, not from the app's own tables,
-// so that the two can disagree.
+// Written from docs/scene-contract.md, not from the app's own tables, so that the two can
+// disagree; its names and choices are the oracle's own (./contract-names).
+
+import { CHOICE_NAMES, NUMBER_NAMES, PARAMETER_NAMES, SWITCH_NAMES } from './contract-names';
 
 export type ReportedState = Readonly<Record<string, string>>;
 
-export const CHOICE_NAMES: Readonly<Record<string, readonly string[]>> = {
-  view: ['shaded', 'normal', 'mask', 'uv', 'depth'],
-  pattern: ['checkered', 'geometric', 'waves'],
-  filter: ['nearest', 'linear', 'trilinear', 'anisotropic'],
-  lightFrame: ['object', 'world'],
-  solver: ['robust', 'classic'],
-};
-export const SWITCH_NAMES: readonly string[] = ['texture', 'aa', 'animate', 'stats', 'specular', 'shadows'];
-
-const NUMBER_NAMES = ['R', 'r', 'fov', 'tilt', 'spin', 'spinSpeed', 'tiltSpeed', 'lightSpeed', 'shininess'];
-const KNOWN = new Set([
-  ...NUMBER_NAMES,
-  'eye',
-  'target',
-  'light',
-  'size',
-  ...Object.keys(CHOICE_NAMES),
-  ...SWITCH_NAMES,
-]);
+const KNOWN = new Set(PARAMETER_NAMES);
 const MAX_COORDINATE = 1e6;
 const MAX_CANVAS_SIDE = 4096;
 
