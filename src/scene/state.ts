@@ -1,5 +1,5 @@
 // The scene state: everything a picture depends on, in the units and names of the scene contract
-// (../shared/scene-contract.md). Angles in degrees; radii and positions in world units.
+// (docs/scene-contract.md). Angles in degrees; radii and positions in world units.
 
 import type { Vec3 } from '../math/vec3';
 

@@ -1,6 +1,6 @@
 // Hard quartics with known roots: Orellana & De Michele, "Algorithm 1010", ACM TOMS 46(2), 2020,
-// Table 1 (cases 1–24, after Flocke and Strobach) and cases 25–26 from its later remarks, as listed
-// in ../shared/solver-notes.md. Monic: x⁴ + a3x³ + a2x² + a1x + a0.
+// Table 1 (cases 1–24, after Flocke and Strobach) and cases 25–26 from its later remarks (see
+// docs/accuracy.md). Monic: x⁴ + a3x³ + a2x² + a1x + a0.
 
 import type { MonicQuartic } from '../../oracles/quartic-roots';
 

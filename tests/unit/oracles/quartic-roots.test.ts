@@ -1,9 +1,9 @@
 // The shader's root-finding core (inflection pieces + monotone Newton) on the hard quartics of
-// ../shared/solver-notes.md, in double precision and, where the coefficients fit, in float32
-// emulation. Score: for every exact real root, the relative error of the nearest computed root.
-// Clustered and multiple roots (2, 14, 15, 17, 20, 21) and complex pairs closer to the real axis
-// than float32 resolves (12, 16) are limits of the input's conditioning in float32: there the
-// test asks for no NaN and no crash, and states what comes out.
+// ./hard-quartics (background in docs/accuracy.md), in double precision and, where the
+// coefficients fit, in float32 emulation. Score: for every exact real root, the relative error
+// of the nearest computed root. Clustered and multiple roots (2, 14, 15, 17, 20, 21) and complex
+// pairs closer to the real axis than float32 resolves (12, 16) are limits of the input's
+// conditioning in float32: there the test asks for no NaN and no crash, and states what comes out.
 
 import { describe, expect, it } from 'vitest';
 import { FLOAT32, FLOAT64, type Arithmetic } from '../../oracles/arithmetic';
