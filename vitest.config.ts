@@ -1,9 +1,11 @@
 import { defineConfig } from 'vitest/config';
 
 // Two projects: fast unit tests of the maths and host logic, and browser tests that drive the
-// production build in headless Chromium (one file at a time: SwiftShader uses every core).
+// production build in headless Chromium (one file at a time: SwiftShader uses every core). After a
+// run, each browser file's time is printed against its budget in docs/testing.md.
 export default defineConfig({
   test: {
+    reporters: ['default', './tests/support/budget-reporter.ts'],
     projects: [
       {
         test: {

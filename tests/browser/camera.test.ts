@@ -14,7 +14,7 @@ let app: AppPage;
 
 beforeAll(async () => {
   session = await BrowserSession.start();
-  app = await session.open('animate=0', { width: 900, height: 600 });
+  app = await session.open('size=320x240&animate=0', { width: 900, height: 600 });
 });
 afterAll(async () => session?.close());
 

@@ -13,7 +13,7 @@ let app: AppPage;
 
 beforeAll(async () => {
   session = await BrowserSession.start();
-  app = await session.open('animate=0&eye=0,2,4', { width: 1100, height: 700 });
+  app = await session.open('size=320x240&animate=0&eye=0,2,4', { width: 1100, height: 700 });
 });
 afterAll(async () => session?.close());
 

@@ -22,7 +22,7 @@ beforeAll(async () => {
   await session.browser
     .defaultBrowserContext()
     .overridePermissions(origin, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
-  app = await session.open('', VIEWPORT);
+  app = await session.open('size=320x240', VIEWPORT);
 });
 afterAll(async () => session?.close());
 
@@ -85,7 +85,7 @@ describe('Copy link', () => {
   it('copies a link that reproduces the paused picture exactly', async () => {
     // A fixed drawing buffer: the notices and status line may move the page's layout.
     await app.page.evaluate(() =>
-      window.torusApp.set({ animate: '0', eye: '2.1,1.7,3.2', texture: '1', spinSpeed: '31', size: '400x300' }),
+      window.torusApp.set({ animate: '0', eye: '2.1,1.7,3.2', texture: '1', spinSpeed: '31', size: '320x240' }),
     );
     await app.page.click('#copy-link');
     await waitInPage(

@@ -6,6 +6,7 @@
 
 import { existsSync } from 'node:fs';
 import puppeteer, { type Browser, type Page } from 'puppeteer-core';
+import { checkCanvasBudget, recordCanvas } from './canvas-budget';
 import { startStaticServer, type StaticServer } from './static-server';
 import { reportWaits } from './waits';
 
@@ -122,7 +123,14 @@ export class BrowserSession {
     });
     await options.beforeNavigation?.(page);
     await page.goto(this.url(query), { waitUntil: 'load' });
-    if (options.waitReady !== false) await page.evaluate(() => window.torusApp.ready);
+    if (options.waitReady !== false) {
+      await page.evaluate(() => window.torusApp.ready);
+      const canvas = await page.$eval('#view', (c) => [
+        (c as HTMLCanvasElement).width,
+        (c as HTMLCanvasElement).height,
+      ]);
+      recordCanvas(canvas[0] ?? 0, canvas[1] ?? 0);
+    }
     return { page, problems, expectConsole: (pattern) => expected.push(pattern) };
   }
 
@@ -130,5 +138,6 @@ export class BrowserSession {
     await reportWaits();
     await this.browser.close();
     await this.server.close();
+    await checkCanvasBudget();
   }
 }

@@ -5,6 +5,7 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname } from 'node:path';
 import { PNG } from 'pngjs';
 import type { Page } from 'puppeteer-core';
+import { recordCanvas } from './canvas-budget';
 
 export interface Image {
   readonly width: number;
@@ -22,6 +23,7 @@ export async function readCanvas(page: Page): Promise<Image> {
     }
     return { width: pixels.width, height: pixels.height, base64: btoa(binary) };
   });
+  recordCanvas(width, height);
   return { width, height, data: new Uint8Array(Buffer.from(base64, 'base64')) };
 }
 
