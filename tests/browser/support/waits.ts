@@ -112,7 +112,7 @@ export function waitForEvent<T>(what: string, event: Promise<T>, timeoutMs = WAI
  * Vitest is imported only here, so that scripts outside it (the benchmark) can use the session.
  */
 export async function reportWaits(): Promise<void> {
-  if (records.length === 0) return;
+  if (records.length === 0 || !process.env.VITEST) return;
   const { expect } = await import('vitest');
   const path = expect.getState().testPath;
   const file = path ? relative(ROOT_DIR, path) : 'unknown';
