@@ -9,7 +9,7 @@ import { appState, BrowserSession, type AppPage } from './support/browser-sessio
 import { saveScreenshot } from './support/golden';
 import { pixelAt, readCanvas, type Image } from './support/images';
 import { hugePng, imageFixtures, pngBytes } from './support/image-files';
-import { waitInPage } from './support/waits';
+import { waitForEvent, waitInPage } from './support/waits';
 
 let session: BrowserSession;
 let app: AppPage;
@@ -129,6 +129,13 @@ describe('a 16000 × 16000 PNG', () => {
       expect(said).toMatch(/16000×16000, larger than this GPU allows \(8192\); it was scaled down/);
     }
     await app.page.evaluate((p) => window.torusApp.set({ pattern: p }), before);
+    // The huge texture's GPU work (upload, mipmaps) may still be queued: a frame resolves once the
+    // GPU has reached it, so the next test waits only for its own image.
+    await waitForEvent(
+      'the GPU to finish the huge image',
+      app.page.evaluate(() => window.torusApp.frame()),
+      180_000,
+    );
   });
 });
 
