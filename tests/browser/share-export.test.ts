@@ -2,19 +2,17 @@
 // entries), "Copy link" copies a link that reproduces the picture exactly, and "Save PNG" saves
 // the picture at the canvas size (pixel-identical) or larger, with progress.
 
-import { mkdirSync, readdirSync, rmSync } from 'node:fs';
 import { resolve } from 'node:path';
-import type { CDPSession } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession, type AppPage } from './support/browser-session';
 import { OUTPUT_DIR } from './support/golden';
 import { compareImages, readCanvas, readPng } from './support/images';
-import { waitForEvent, waitInPage } from './support/waits';
+import { followDownloads, type Downloads } from './support/downloads';
+import { waitInPage } from './support/waits';
 
 let session: BrowserSession;
 let app: AppPage;
 const VIEWPORT = { width: 1000, height: 700 };
-const downloads = resolve(OUTPUT_DIR, 'downloads');
 
 beforeAll(async () => {
   session = await BrowserSession.start();
@@ -26,36 +24,15 @@ beforeAll(async () => {
 });
 afterAll(async () => session?.close());
 
-/** Downloads by file name, each settled when Chromium reports it complete (Browser.downloadProgress). */
-function watchDownloads(client: CDPSession): (name: string) => Promise<string> {
-  const names = new Map<string, string>();
-  const completed = new Map<string, { promise: Promise<string>; done: (path: string) => void }>();
-  const entry = (name: string) => {
-    let found = completed.get(name);
-    if (!found) {
-      let done: (path: string) => void = () => undefined;
-      const promise = new Promise<string>((settle) => (done = settle));
-      found = { promise, done };
-      completed.set(name, found);
-    }
-    return found;
-  };
-  client.on('Browser.downloadWillBegin', (event) => names.set(event.guid, event.suggestedFilename));
-  client.on('Browser.downloadProgress', (event) => {
-    const name = names.get(event.guid);
-    if (event.state === 'completed' && name) entry(name).done(resolve(downloads, name));
-  });
-  return (name) => entry(name).promise;
-}
-let downloaded: (name: string) => Promise<string>;
+let downloads: Downloads;
 
 /** Waits until the download `name` is complete on disk; its path. */
 async function waitForFile(name: string): Promise<string> {
   try {
-    return await waitForEvent(`the download ${name} to complete`, downloaded(name), 180_000);
+    return await downloads.saved(name);
   } catch (error) {
     const said = await app.page.$eval('#status', (s) => s.textContent);
-    throw new Error(`${(error as Error).message} Found ${readdirSync(downloads).join(', ')}; the page said ${said}`, {
+    throw new Error(`${(error as Error).message} Found ${downloads.listed().join(', ')}; the page said ${said}`, {
       cause: error,
     });
   }
@@ -108,15 +85,7 @@ describe('Copy link', () => {
 
 describe('Save PNG', () => {
   beforeAll(async () => {
-    rmSync(downloads, { recursive: true, force: true });
-    mkdirSync(downloads, { recursive: true });
-    const client = await session.browser.target().createCDPSession();
-    downloaded = watchDownloads(client);
-    await client.send('Browser.setDownloadBehavior', {
-      behavior: 'allow',
-      downloadPath: downloads,
-      eventsEnabled: true,
-    });
+    downloads = await followDownloads(session.browser, resolve(OUTPUT_DIR, 'downloads'));
   });
 
   it('saves the canvas-size picture, identical to the canvas', async () => {

@@ -3,25 +3,23 @@
 // Cancel stops a recording and the app goes on; a spin speed of 0, bad sizes, a browser without
 // WebCodecs and one without any codec each get a clear message.
 
-import { existsSync, mkdirSync, readFileSync, readdirSync, rmSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession, afterTwoFrames, type AppPage } from './support/browser-session';
 import { OUTPUT_DIR, saveScreenshot } from './support/golden';
 import { assertNotBlank, readCanvas, type Image } from './support/images';
+import { followDownloads, type Downloads } from './support/downloads';
 import { decodeVideo } from './support/video-reader';
 
 let session: BrowserSession;
-const downloads = resolve(OUTPUT_DIR, 'video-downloads');
+let downloads: Downloads;
 const LONG_WAIT = { timeout: 240_000, polling: 100 };
 
 beforeAll(async () => {
   session = await BrowserSession.start();
-  rmSync(downloads, { recursive: true, force: true });
-  mkdirSync(downloads, { recursive: true });
-  const client = await session.browser.target().createCDPSession();
-  await client.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  downloads = await followDownloads(session.browser, resolve(OUTPUT_DIR, 'video-downloads'));
 });
 afterAll(async () => session?.close());
 
@@ -71,15 +69,13 @@ async function pressSave(page: Page): Promise<string> {
   return outcome(page);
 }
 
-/** The saved file, once Chromium has finished writing it (the partial file has another name). */
+/** The saved file, once Chromium reports it complete. */
 async function savedFile(name: string): Promise<Uint8Array> {
-  const path = resolve(downloads, name);
-  const deadline = Date.now() + 60_000;
-  while (!existsSync(path)) {
-    if (Date.now() > deadline) throw new Error(`no download ${name}; found ${readdirSync(downloads).join(', ')}`);
-    await new Promise((poll) => setTimeout(poll, 100));
+  try {
+    return new Uint8Array(readFileSync(await downloads.saved(name)));
+  } catch (error) {
+    throw new Error(`${(error as Error).message} Found ${downloads.listed().join(', ')}.`, { cause: error });
   }
-  return new Uint8Array(readFileSync(path));
 }
 
 /** Mean absolute difference of each of R, G, B over the picture, in 1/255 steps. */
@@ -278,7 +274,7 @@ describe('Save video', () => {
       expect(await pressSave(page)).toMatch(message);
       expect(await saveDisabled(page)).toBe(false);
     }
-    expect(readdirSync(downloads).filter((name) => name.startsWith('torus-turn-97'))).toEqual([]);
+    expect(downloads.listed().filter((name) => name.startsWith('torus-turn-97'))).toEqual([]);
     expect(app.problems).toEqual([]);
   });
 
@@ -293,7 +289,7 @@ describe('Save video', () => {
     expect(await outcome(page)).toBe('Video cancelled; nothing was saved.');
     expect(await saveDisabled(page)).toBe(false);
     expect(await page.$eval('#video-size', (i) => (i as HTMLInputElement).disabled)).toBe(false);
-    expect(readdirSync(downloads).filter((name) => name.startsWith('torus-turn-64x64'))).toEqual([]);
+    expect(downloads.listed().filter((name) => name.startsWith('torus-turn-64x64'))).toEqual([]);
     expect((await page.evaluate(() => window.torusApp.state())).spinSpeed).toBe('5');
     assertNotBlank(await readCanvas(page));
     expect(app.problems).toEqual([]);
