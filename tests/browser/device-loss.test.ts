@@ -1,7 +1,7 @@
 // Device loss: when the GPU device goes (simulated with torusApp.debug.loseDevice(), which
 // destroys it as a reset would), the app acquires a new adapter and device, rebuilds everything
 // and shows the same state and the same picture, twenty times in a row; a user's image and the
-// animation survive it too. Recovery times are printed; they are bounded only generously (10 s),
+// animation survive it too. Recovery times are printed; they are bounded only generously (20 s),
 // since a busy machine may be several times slower than the one the figures came from.
 
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -11,8 +11,11 @@ import { compareImages, readCanvas } from './support/images';
 import { imageFixtures } from './support/image-files';
 import { waitForFrames, waitInPage } from './support/waits';
 
-/** A recovery slower than this is a hang, not a slow machine. */
-const RECOVERY_LIMIT_MS = 10_000;
+/**
+ * A recovery slower than this is a hang, not a slow machine: the slowest seen was 6.6 s, on the
+ * 2-core machine with other test runs keeping it 5 times oversubscribed (0.6–0.8 s when idle).
+ */
+const RECOVERY_LIMIT_MS = 20_000;
 
 let session: BrowserSession;
 beforeAll(async () => {
