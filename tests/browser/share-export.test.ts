@@ -2,18 +2,17 @@
 // entries), "Copy link" copies a link that reproduces the picture exactly, and "Save PNG" saves
 // the picture at the canvas size (pixel-identical) or larger, with progress.
 
-import { existsSync, mkdirSync, readdirSync, rmSync } from 'node:fs';
 import { resolve } from 'node:path';
-import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession, type AppPage } from './support/browser-session';
 import { OUTPUT_DIR } from './support/golden';
 import { compareImages, readCanvas, readPng } from './support/images';
+import { followDownloads, type Downloads } from './support/downloads';
+import { waitInPage } from './support/waits';
 
 let session: BrowserSession;
 let app: AppPage;
 const VIEWPORT = { width: 1000, height: 700 };
-const downloads = resolve(OUTPUT_DIR, 'downloads');
 
 beforeAll(async () => {
   session = await BrowserSession.start();
@@ -21,21 +20,22 @@ beforeAll(async () => {
   await session.browser
     .defaultBrowserContext()
     .overridePermissions(origin, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
-  app = await session.open('', VIEWPORT);
+  app = await session.open('size=320x240', VIEWPORT);
 });
 afterAll(async () => session?.close());
 
-const settle = (_page: Page, ms = 350) => new Promise((r) => setTimeout(r, ms));
+let downloads: Downloads;
 
+/** Waits until the download `name` is complete on disk; its path. */
 async function waitForFile(name: string): Promise<string> {
-  const path = resolve(downloads, name);
-  for (let k = 0; k < 300 && !existsSync(path); k++) await new Promise((r) => setTimeout(r, 100));
-  if (!existsSync(path)) {
+  try {
+    return await downloads.saved(name);
+  } catch (error) {
     const said = await app.page.$eval('#status', (s) => s.textContent);
-    throw new Error(`no download ${name}; found ${readdirSync(downloads).join(', ')}; the page said ${said}`);
+    throw new Error(`${(error as Error).message} Found ${downloads.listed().join(', ')}; the page said ${said}`, {
+      cause: error,
+    });
   }
-  await new Promise((r) => setTimeout(r, 200));
-  return path;
 }
 
 describe('the address', () => {
@@ -43,10 +43,13 @@ describe('the address', () => {
     const length = await app.page.evaluate(() => history.length);
     for (const fov of ['30', '35', '40']) await app.page.evaluate((f) => window.torusApp.set({ fov: f }), fov);
     await app.page.evaluate(() => window.torusApp.set({ pattern: 'waves', light: '120,25' }));
-    // The address follows within a moment (it is replaced at most every 200 ms).
-    await app.page.waitForFunction(() => new URLSearchParams(location.search).get('light') === '120,25', {
-      timeout: 5000,
-    });
+    // The address follows a moment later (it is replaced at most every 200 ms).
+    await waitInPage(
+      app.page,
+      'the address to carry light=120,25',
+      () => new URLSearchParams(location.search).get('light') === '120,25',
+      [],
+    );
     const query = new URLSearchParams(await app.page.evaluate(() => location.search));
     expect(query.get('fov')).toBe('40');
     expect(query.get('pattern')).toBe('waves');
@@ -57,13 +60,17 @@ describe('the address', () => {
 
 describe('Copy link', () => {
   it('copies a link that reproduces the paused picture exactly', async () => {
-    await settle(app.page, 600);
     // A fixed drawing buffer: the notices and status line may move the page's layout.
     await app.page.evaluate(() =>
-      window.torusApp.set({ animate: '0', eye: '2.1,1.7,3.2', texture: '1', spinSpeed: '31', size: '400x300' }),
+      window.torusApp.set({ animate: '0', eye: '2.1,1.7,3.2', texture: '1', spinSpeed: '31', size: '320x240' }),
     );
     await app.page.click('#copy-link');
-    await settle(app.page, 100);
+    await waitInPage(
+      app.page,
+      'the status line to say the link was copied',
+      () => /Link copied|Copy the link/.test(document.querySelector('#status')?.textContent ?? ''),
+      [],
+    );
     const link = await app.page.evaluate(() => navigator.clipboard.readText());
     expect(link).toMatch(/^http:\/\/127\.0\.0\.1:\d+\/torus-tracer\/\?/);
     expect(await app.page.$eval('#status', (s) => s.textContent)).toMatch(/Link copied.*built-in patterns only/);
@@ -78,10 +85,7 @@ describe('Copy link', () => {
 
 describe('Save PNG', () => {
   beforeAll(async () => {
-    rmSync(downloads, { recursive: true, force: true });
-    mkdirSync(downloads, { recursive: true });
-    const client = await session.browser.target().createCDPSession();
-    await client.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+    downloads = await followDownloads(session.browser, resolve(OUTPUT_DIR, 'downloads'));
   });
 
   it('saves the canvas-size picture, identical to the canvas', async () => {
