@@ -1,8 +1,9 @@
 // What one ray shows: the hit shaded (linear light; the shaded view renders through an sRGB view
 // of its target, which encodes) or written as a debug view (stored values, see
 // docs/scene-contract.md). View, features and solver are pipeline constants: each pipeline holds
-// only the code it runs. The entry points of the passes (primary, refine, supersample) read the
-// uniforms and textures and hand them in.
+// only the code it runs. These functions are the shared body of the passes' entry points
+// (primary, refine, supersample) and, like them, read the frame's uniforms and the pattern; the
+// solver, surface and lighting functions they call are pure.
 
 override VIEW: u32 = 0u;
 override TEXTURED: bool = true;

@@ -76,9 +76,9 @@ export class TorusApp {
     });
     this.sizer?.apply(this.state.size);
     await Promise.race([sized, new Promise((resolve) => setTimeout(resolve, 500))]);
-    await this.gpu.renderer.preparePipeline(shaderVariant(this.state));
     await this.showPattern(this.state.pattern);
     if (this.state.animate) this.clock.start();
+    // The session was made with this state's pipelines; frame() waits for any the sizing changed.
     await this.frame();
     if (this.state.animate) this.requestRender();
     this.prepareLoopPipelines();

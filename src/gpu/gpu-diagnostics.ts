@@ -2,7 +2,7 @@
 // plain classic-solver page's one pass), the solver alone in compute passes, and a shader check
 // that compiles WGSL as the app does.
 
-import type { FrameValues } from '../scene/frame-uniforms';
+import type { FrameValues } from '../scene/frame-values';
 import type { Solver } from '../scene/state';
 import type { FrameTimestamps } from './frame-timer';
 import type { GpuContext } from './gpu-context';

@@ -2,7 +2,8 @@
 // with its own uniforms, built once. The app's frames are reported as a ratio to it, measured in
 // the same page and interleaved.
 
-import { FRAME_SIZE, writeFrameUniforms, type FrameValues } from '../scene/frame-uniforms';
+import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
+import type { FrameValues } from '../scene/frame-values';
 import { passTimestamps, type FrameTimestamps } from './frame-timer';
 import { createFullscreenPipeline } from './fullscreen-pipeline';
 import { PEER_SHADER_PARTS, assembleShader, compileShader } from './shader-source';

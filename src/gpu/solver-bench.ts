@@ -4,7 +4,8 @@
 // closed-form baseline in one pass. Timed from the start of the first pass to the end of the last
 // with GPU timestamps (wall time without them). Built on first use; never part of a frame.
 
-import { FRAME_SIZE, writeFrameUniforms, type FrameValues } from '../scene/frame-uniforms';
+import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
+import type { FrameValues } from '../scene/frame-values';
 import { SOLVER_CONSTANTS } from '../scene/solver-constants';
 import type { Solver } from '../scene/state';
 import { FrameTimer } from './frame-timer';

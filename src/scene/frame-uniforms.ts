@@ -32,6 +32,7 @@ export const FRAME_SIZE = 208;
 
 export type FrameFieldName = keyof typeof FRAME_FIELDS;
 
+/** The value each field of the layout takes: what FrameValues (frame-values.ts) must supply. */
 type ValueOf<T extends FieldType> = T extends 'f32'
   ? number
   : T extends 'vec2f'
@@ -40,10 +41,11 @@ type ValueOf<T extends FieldType> = T extends 'f32'
       ? Vec3
       : Mat3;
 
-export type FrameValues = { readonly [K in FrameFieldName]: ValueOf<(typeof FRAME_FIELDS)[K]['type']> };
+/** The values of the layout's fields, by name. */
+export type FrameFieldValues = { readonly [K in FrameFieldName]: ValueOf<(typeof FRAME_FIELDS)[K]['type']> };
 
 /** Writes `values` into `target` (FRAME_SIZE bytes). Matrices go in as WGSL columns. */
-export function writeFrameUniforms(target: ArrayBuffer, values: FrameValues): void {
+export function writeFrameUniforms(target: ArrayBuffer, values: FrameFieldValues): void {
   const floats = new Float32Array(target);
   for (const name of Object.keys(FRAME_FIELDS) as FrameFieldName[]) {
     const { offset, type } = FRAME_FIELDS[name];

@@ -5,11 +5,31 @@
 import { apply, transpose, worldFromObject, type Mat3 } from '../math/rotation';
 import { fromAzimuthElevation, type Vec3 } from '../math/vec3';
 import { cameraBasis, fittedEye, traceFrame, type CameraBasis } from './camera';
-import type { FrameValues } from './frame-uniforms';
+import type { FrameFieldValues } from './frame-uniforms';
 import { ALBEDO, AMBIENT, BACKGROUND, textureRepeat } from './look';
 import { torusScreenRect, type PixelRect } from './screen-bound';
 import { shaderVariant, type ShaderVariant } from './shader-variant';
 import { DEFAULT_VIEW_DIRECTION, poseAt, type Filter, type SceneState } from './state';
+
+/**
+ * Everything one frame's uniforms hold (the WGSL `Frame` struct): the camera in the torus's own
+ * frame scaled so that R = 1, the light, the look, and the traced viewport.
+ */
+export interface FrameValues extends FrameFieldValues {
+  /** Camera basis in the torus frame. */
+  readonly cameraRight: Vec3;
+  readonly cameraUp: Vec3;
+  readonly cameraForward: Vec3;
+  /** Torus centre minus eye, as components along (forward, right, up), R = 1 units. */
+  readonly centreInCamera: Vec3;
+  /** r / R. */
+  readonly minorRadius: number;
+  /** The camera's picture in pixels (the drawing buffer, or its scaled size). */
+  readonly viewportSize: readonly [number, number];
+  /** Where the render target's pixel (0, 0) lies in that picture, and the target's viewport. */
+  readonly pixelOrigin: readonly [number, number];
+  readonly targetSize: readonly [number, number];
+}
 
 /** The camera position: the state's, or the fitted default view for this aspect. */
 export function resolveEye(state: SceneState, aspect: number): Vec3 {

@@ -20,13 +20,6 @@ export interface ReferenceScene {
   readonly height: number;
 }
 
-export interface ReferenceHit {
-  /** World distance from the eye, or null for a miss. */
-  readonly distance: number | null;
-  /** The march ran out of steps (a ray crawling along a surface). */
-  readonly unresolved: boolean;
-}
-
 /** Relative change of r for the ambiguity test, and the distance jump that counts. */
 export const AMBIGUITY_RADIUS_CHANGE = 1e-3;
 export const AMBIGUITY_DISTANCE_JUMP = 0.01;

@@ -5,7 +5,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { RENDER_SHADER_PARTS, assembleShader } from '../../../src/gpu/shader-source';
 import { overrideConstants, shaderVariant } from '../../../src/scene/shader-variant';
-import { FRAME_FIELDS, FRAME_SIZE, writeFrameUniforms, type FrameValues } from '../../../src/scene/frame-uniforms';
+import { FRAME_FIELDS, FRAME_SIZE, writeFrameUniforms, type FrameFieldValues } from '../../../src/scene/frame-uniforms';
 import { DEFAULT_STATE, VIEWS } from '../../../src/scene/state';
 import { wgslConstants, wgslStructLayout } from '../../support/wgsl-struct';
 
@@ -43,7 +43,7 @@ describe('Frame uniform layout', () => {
             ];
         }
       }),
-    ) as unknown as FrameValues;
+    ) as unknown as FrameFieldValues;
     const buffer = new ArrayBuffer(FRAME_SIZE);
     writeFrameUniforms(buffer, values);
     const floats = new Float32Array(buffer);

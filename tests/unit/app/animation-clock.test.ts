@@ -1,0 +1,42 @@
+// The animation clock: seconds since it started, 0 while held, restartable from 0, and start()
+// while running keeps the original start (so a repeated start cannot jump the pose).
+
+import { describe, expect, it } from 'vitest';
+import { AnimationClock } from '../../../src/app/animation-clock';
+
+describe('AnimationClock', () => {
+  it('reads 0 until started, then the seconds since the start', () => {
+    let now = 1000;
+    const clock = new AnimationClock(() => now);
+    expect(clock.running).toBe(false);
+    now = 5000;
+    expect(clock.seconds()).toBe(0);
+    clock.start();
+    now = 7500;
+    expect(clock.running).toBe(true);
+    expect(clock.seconds()).toBe(2.5);
+  });
+
+  it('keeps its start when started again while running', () => {
+    let now = 0;
+    const clock = new AnimationClock(() => now);
+    clock.start();
+    now = 1000;
+    clock.start();
+    now = 3000;
+    expect(clock.seconds()).toBe(3);
+  });
+
+  it('reads 0 once stopped, and counts from a new start', () => {
+    let now = 0;
+    const clock = new AnimationClock(() => now);
+    clock.start();
+    now = 4000;
+    clock.stop();
+    expect(clock.seconds()).toBe(0);
+    now = 9000;
+    clock.start();
+    now = 9500;
+    expect(clock.seconds()).toBe(0.5);
+  });
+});
