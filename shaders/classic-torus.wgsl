@@ -6,6 +6,17 @@
 
 // Smallest t > 0 of the ray eye + t·dir (|dir| = 1) on the torus (R, r) = radii, or -1 for a miss.
 fn classicTorusIntersect(eye: vec3f, dir: vec3f, radii: vec2f) -> f32 {
+  let roots = classicTorusRoots(eye, dir, radii);
+  let ahead = select(vec4f(1e20), roots, roots > vec4f(0.0));
+  let result = min(min(ahead.x, ahead.y), min(ahead.z, ahead.w));
+  return select(-1.0, result, result < 1e20);
+}
+
+const CLASSIC_NONE = vec4f(-1.0);
+
+// The four roots the closed form finds (its two quadratics' pairs), -1 where a pair is complex,
+// for the ray eye + t·dir on the torus (R, r) = radii.
+fn classicTorusRoots(eye: vec3f, dir: vec3f, radii: vec2f) -> vec4f {
   var reciprocal = false;
   let majorSquared = radii.x * radii.x;
   let minorSquared = radii.y * radii.y;
@@ -15,7 +26,7 @@ fn classicTorusIntersect(eye: vec3f, dir: vec3f, radii: vec2f) -> f32 {
   // bounding sphere
   let outer = radii.x + radii.y;
   if (n * n - m + outer * outer < 0.0) {
-    return -1.0;
+    return CLASSIC_NONE;
   }
 
   // monic quartic t⁴ + 4k3 t³ + 2k2 t² + 4k1 t + k0 (halved/quartered coefficients)
@@ -62,18 +73,18 @@ fn classicTorusIntersect(eye: vec3f, dir: vec3f, radii: vec2f) -> f32 {
   var d2 = z * z - 3.0 * c0;
   if (abs(d1) < 1.0e-4) {
     if (d2 < 0.0) {
-      return -1.0;
+      return CLASSIC_NONE;
     }
     d2 = sqrt(d2);
   } else {
     if (d1 < 0.0) {
-      return -1.0;
+      return CLASSIC_NONE;
     }
     d1 = sqrt(d1 / 2.0);
     d2 = c1 / d1;
   }
 
-  var result = 1e20;
+  var roots = CLASSIC_NONE;
   var h = d1 * d1 - z + d2;
   if (h > 0.0) {
     h = sqrt(h);
@@ -83,8 +94,8 @@ fn classicTorusIntersect(eye: vec3f, dir: vec3f, radii: vec2f) -> f32 {
       t1 = 2.0 / t1;
       t2 = 2.0 / t2;
     }
-    if (t1 > 0.0) { result = t1; }
-    if (t2 > 0.0) { result = min(result, t2); }
+    roots.x = t1;
+    roots.y = t2;
   }
   h = d1 * d1 - z - d2;
   if (h > 0.0) {
@@ -95,8 +106,8 @@ fn classicTorusIntersect(eye: vec3f, dir: vec3f, radii: vec2f) -> f32 {
       t1 = 2.0 / t1;
       t2 = 2.0 / t2;
     }
-    if (t1 > 0.0) { result = min(result, t1); }
-    if (t2 > 0.0) { result = min(result, t2); }
+    roots.z = t1;
+    roots.w = t2;
   }
-  return select(-1.0, result, result < 1e20);
+  return roots;
 }

@@ -83,7 +83,9 @@ export function firstRoot(
       f = fn.sample(x);
       if (step <= limits.tolerance(x) || f.value * sigma <= 0 || (dir < 0 && x <= a))
         return { found: true, t: x, steps };
-      if (i === limits.maxSteps - 1) return { found: dir < 0 || limits.acceptUnconverged(f), t: x, steps };
+      // Out of steps: marching back ends at the root; marching forward into a near-tangent lobe
+      // is a hit only if the caller accepts it, and otherwise the search goes on to the next piece.
+      if (i === limits.maxSteps - 1 && (dir < 0 || limits.acceptUnconverged(f))) return { found: true, t: x, steps };
     }
     a = b;
     fa = fb;
