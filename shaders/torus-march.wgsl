@@ -42,6 +42,13 @@ fn marchGuess(m: March, c: vec3f) -> bool {
   return m.value.x * curvature * 2.0 <= m.slope * m.slope;
 }
 
+// Where a converged march ends: its point plus the Newton step it has in hand (no new sample),
+// which takes the error from the tolerance to about its square.
+fn marchEnd(m: March, tolerance: f32) -> f32 {
+  let newton = select(0.0, -m.value.x / m.slope, m.slope != 0.0);
+  return m.x + clamp(newton, -tolerance, tolerance);
+}
+
 // The steps of the two marches are written out, as a pipeline cannot loop without paying for
 // the loop; src/scene/solver-constants.ts states the same counts (MARCH_STEPS, MARCH_STEPS_AFTER)
 // for the CPU twin, and a unit test holds the two together.
@@ -83,5 +90,6 @@ fn marchTorus(ray: TraceRay, rho: f32) -> MarchHit {
   // Starting inside the tube (F < 0 at the eye), the first root is where the ray leaves it:
   // the full search handles that.
   let inside = start.x < 0.0 && q.lo <= ray.tMin;
-  return MarchHit(found, select(last.x, first.x, inFirst), !q.bounded || (decided && !inside));
+  return MarchHit(found, select(marchEnd(last, tolerance), marchEnd(first, tolerance), inFirst),
+                  !q.bounded || (decided && !inside));
 }

@@ -37,6 +37,12 @@ function marchStep(m: March, end: number, forward: boolean, { ray, rho, c, facto
   return { x, value: torusSample(ray, x, rho, c, factored, A), slope: quarticSlope(x, c, A), left };
 }
 
+/** Twin of marchEnd: the point plus the Newton step in hand, within the tolerance. */
+function marchEnd(m: March, tolerance: number, A: Arithmetic): number {
+  const newton = m.slope !== 0 ? A.div(-m.value[0], m.slope) : 0;
+  return A.add(m.x, Math.min(Math.max(newton, -tolerance), tolerance));
+}
+
 /** Twin of marchGuess: the quadratic model at the march's point dips below zero. */
 function marchGuess(m: March, c: Vec3, A: Arithmetic): boolean {
   const curvature = Math.max(A.add(A.mul(A.mul(12, m.x), m.x), A.mul(2, c[0])), 1e-30);
@@ -80,5 +86,9 @@ export function marchTorus(ray: TraceRay, rho: number, A: Arithmetic = FLOAT32, 
   const guess = inFirst ? marchGuess(first, c, A) : !forward || marchGuess(last, c, A);
   const found = q.bounded && (inFirst || !leftLast) && (decided || guess);
   const inside = start[0] < 0 && q.lo <= ray.tMin;
-  return { found, t: inFirst ? first.x : last.x, certain: !q.bounded || (decided && !inside) };
+  return {
+    found,
+    t: inFirst ? marchEnd(first, tolerance, A) : marchEnd(last, tolerance, A),
+    certain: !q.bounded || (decided && !inside),
+  };
 }
