@@ -7,6 +7,7 @@ import type { SolverBenchResult } from '../gpu/solver-bench';
 import { frameValues } from '../scene/frame-values';
 import { shaderVariant } from '../scene/shader-variant';
 import type { Solver } from '../scene/state';
+import type { RayInspection } from './ray-inspection';
 import type { TorusApp } from './torus-app';
 
 export interface TorusAppApi {
@@ -16,6 +17,8 @@ export interface TorusAppApi {
   frame(): Promise<number>;
   pixels(): Promise<Pixels>;
   state(): Record<string, string>;
+  /** Everything about the ray through drawing-buffer pixel (x, y): docs/scene-contract.md. */
+  inspect(x: number, y: number): Promise<RayInspection>;
   readonly debug: {
     /** Frames submitted to the GPU since the page loaded. */
     frameCount(): number;
@@ -73,6 +76,10 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
       return app.pixels();
     },
     state: () => app.describe(),
+    async inspect(x, y) {
+      await ready;
+      return app.inspect(x, y);
+    },
     debug: {
       frameCount: () => app.frameCount,
       idle: () => app.idle,

@@ -8,6 +8,7 @@ import { FrameTimer, type FrameTimestamps } from './frame-timer';
 import { GpuUnavailableError, requestGpu, type GpuContext } from './gpu-context';
 import { GpuDiagnostics } from './gpu-diagnostics';
 import { MipmapGenerator } from './mipmaps';
+import { RayInspector } from './ray-inspector';
 import { PATTERN_FORMAT, fallbackTexture, type TextureUploader } from './textures';
 import type { PictureFormats } from './torus-pipelines';
 import { TorusRenderer } from './torus-renderer';
@@ -56,6 +57,7 @@ export class GpuSession {
   private closing = false;
   /** Benchmark and diagnostic passes, made on first use. */
   readonly diagnostics: GpuDiagnostics;
+  private inspector: Promise<RayInspector> | null = null;
 
   private constructor(
     readonly context: GpuContext,
@@ -130,6 +132,18 @@ export class GpuSession {
   /** What pattern textures are uploaded with. */
   get uploader(): TextureUploader {
     return { device: this.device, mipmaps: this.mipmaps };
+  }
+
+  /** The ray inspector, made on first use. */
+  rayInspector(): Promise<RayInspector> {
+    if (!this.inspector) {
+      const made = RayInspector.create(this.device);
+      made.catch(() => {
+        if (this.inspector === made) this.inspector = null;
+      });
+      this.inspector = made;
+    }
+    return this.inspector;
   }
 
   get device(): GPUDevice {

@@ -6,6 +6,7 @@ import bindings from '../../shaders/bindings.wgsl?raw';
 import cameraRay from '../../shaders/camera-ray.wgsl?raw';
 import classicTorus from '../../shaders/classic-torus.wgsl?raw';
 import fullscreen from '../../shaders/fullscreen.wgsl?raw';
+import inspect from '../../shaders/inspect.wgsl?raw';
 import mipmap from '../../shaders/mipmap.wgsl?raw';
 import peer from '../../shaders/peer.wgsl?raw';
 import picture from '../../shaders/picture.wgsl?raw';
@@ -51,19 +52,31 @@ const SOLVER_PARTS: readonly ShaderPart[] = [
   part('classic-torus.wgsl', classicTorus),
 ];
 
-/** The torus picture: every render pass of a frame (primary, refine, supersample). */
-export const RENDER_SHADER_PARTS: readonly ShaderPart[] = [
-  part('bindings.wgsl', bindings),
-  part('fullscreen.wgsl', fullscreen),
-  part('pixel-list.wgsl', pixelList),
+/** What one ray shows: the solver, the surface, the light and the picture's functions. */
+const PICTURE_PARTS: readonly ShaderPart[] = [
   ...SOLVER_PARTS,
   part('torus-surface.wgsl', torusSurface),
   part('torus-shadow.wgsl', torusShadow),
   part('shading.wgsl', shading),
   part('picture.wgsl', picture),
+];
+
+/** The torus picture: every render pass of a frame (primary, refine, supersample). */
+export const RENDER_SHADER_PARTS: readonly ShaderPart[] = [
+  part('bindings.wgsl', bindings),
+  part('fullscreen.wgsl', fullscreen),
+  part('pixel-list.wgsl', pixelList),
+  ...PICTURE_PARTS,
   part('primary.wgsl', primary),
   part('refine.wgsl', refine),
   part('supersample.wgsl', supersample),
+];
+
+/** The ray inspector: one ray's solve, roots, surface and light, in a compute pass. */
+export const INSPECT_SHADER_PARTS: readonly ShaderPart[] = [
+  part('bindings.wgsl', bindings),
+  ...PICTURE_PARTS,
+  part('inspect.wgsl', inspect),
 ];
 
 /** The solver alone, in compute passes: benchmark and the GPU side of the twin check. */

@@ -84,6 +84,11 @@ export class TorusRenderer {
     return this.pipelines.get(variant) !== undefined;
   }
 
+  /** The sampler of a filter mode (the ray inspector samples the pattern as the picture does). */
+  sampler(filter: Filter): GPUSampler {
+    return this.samplers[filter];
+  }
+
   /** Makes the bind group for `texture` and `filter` ahead of the frames that show them. */
   prepareTexture(texture: GPUTexture, filter: Filter): void {
     this.bindGroup(texture, filter);

@@ -88,9 +88,47 @@ export function referenceCamera(scene: ReferenceScene): {
   };
 }
 
+/** The reference's answer for one pixel: hit, ambiguity, world distance and world normal. */
+export interface ReferencePixel {
+  readonly hit: boolean;
+  readonly ambiguous: boolean;
+  /** World distance from the eye; NaN for a miss. */
+  readonly distance: number;
+  /** World normal; null for a miss. */
+  readonly normal: Vec3 | null;
+}
+
+/** Traces pixel (i, j) of `scene`, with `camera` made once per scene by referenceCamera. */
+export function referencePixel(
+  scene: ReferenceScene,
+  camera: ReturnType<typeof referenceCamera>,
+  i: number,
+  j: number,
+): ReferencePixel {
+  const rho = scene.minorRadius / scene.majorRadius;
+  const ray = camera.ray(i, j);
+  const main = sphereTrace(ray.origin, ray.dir, rho);
+  const thinner = sphereTrace(ray.origin, ray.dir, rho * (1 - AMBIGUITY_RADIUS_CHANGE));
+  const thicker = sphereTrace(ray.origin, ray.dir, rho * (1 + AMBIGUITY_RADIUS_CHANGE));
+  const hits = [main.t, thinner.t, thicker.t].map((t) => t !== null);
+  const jumps =
+    main.t !== null &&
+    [thinner.t, thicker.t].some(
+      (t) => t !== null && Math.abs(t - (main.t ?? 0)) > AMBIGUITY_DISTANCE_JUMP * (main.t ?? 0),
+    );
+  const ambiguous =
+    main.unresolved || thinner.unresolved || thicker.unresolved || hits.some((h) => h !== hits[0]) || jumps;
+  if (main.t === null) return { hit: false, ambiguous, distance: Number.NaN, normal: null };
+  return {
+    hit: true,
+    ambiguous,
+    distance: main.t * scene.majorRadius,
+    normal: camera.toWorld(referenceNormal(add(ray.origin, scale(ray.dir, main.t)))),
+  };
+}
+
 export function renderReference(scene: ReferenceScene): ReferenceImage {
   const { width, height } = scene;
-  const rho = scene.minorRadius / scene.majorRadius;
   const hit = new Uint8Array(width * height);
   const ambiguous = new Uint8Array(width * height);
   const normal = new Float64Array(width * height * 3);
@@ -99,22 +137,12 @@ export function renderReference(scene: ReferenceScene): ReferenceImage {
   for (let j = 0; j < height; j++) {
     for (let i = 0; i < width; i++) {
       const at = j * width + i;
-      const ray = camera.ray(i, j);
-      const main = sphereTrace(ray.origin, ray.dir, rho);
-      const thinner = sphereTrace(ray.origin, ray.dir, rho * (1 - AMBIGUITY_RADIUS_CHANGE));
-      const thicker = sphereTrace(ray.origin, ray.dir, rho * (1 + AMBIGUITY_RADIUS_CHANGE));
-      const hits = [main.t, thinner.t, thicker.t].map((t) => t !== null);
-      const jumps =
-        main.t !== null &&
-        [thinner.t, thicker.t].some(
-          (t) => t !== null && Math.abs(t - (main.t ?? 0)) > AMBIGUITY_DISTANCE_JUMP * (main.t ?? 0),
-        );
-      ambiguous[at] =
-        main.unresolved || thinner.unresolved || thicker.unresolved || hits.some((h) => h !== hits[0]) || jumps ? 1 : 0;
-      if (main.t !== null) {
+      const pixel = referencePixel(scene, camera, i, j);
+      ambiguous[at] = pixel.ambiguous ? 1 : 0;
+      if (pixel.normal) {
         hit[at] = 1;
-        distance[at] = main.t * scene.majorRadius;
-        normal.set(camera.toWorld(referenceNormal(add(ray.origin, scale(ray.dir, main.t)))), at * 3);
+        distance[at] = pixel.distance;
+        normal.set(pixel.normal, at * 3);
       }
     }
   }

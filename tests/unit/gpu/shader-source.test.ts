@@ -5,6 +5,7 @@ import { readdirSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
   EDGE_SHADER_PARTS,
+  INSPECT_SHADER_PARTS,
   MIPMAP_SHADER_PARTS,
   PEER_SHADER_PARTS,
   RENDER_SHADER_PARTS,
@@ -23,6 +24,7 @@ const PROGRAMS = [
   EDGE_SHADER_PARTS,
   UPSCALE_SHADER_PARTS,
   PEER_SHADER_PARTS,
+  INSPECT_SHADER_PARTS,
 ];
 
 /** `@group(g) @binding(b)` declarations of a part, as [g, b] pairs. */
