@@ -8,7 +8,9 @@ import { readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { renderReference } from '../oracles/reference-tracer';
-import { scoreNormals, wrong, type Score } from './support/accuracy';
+import { encodeSrgbColour } from '../../src/scene/colour';
+import { BACKGROUND } from '../../src/scene/look';
+import { scoreCoverage, scoreNormals, wrong, type Score } from './support/accuracy';
 import { BrowserSession, type AppPage } from './support/browser-session';
 import { OUTPUT_DIR, ROOT_DIR, UPDATING, saveScreenshot } from './support/golden';
 import { assertNotBlank, readCanvas, writePng } from './support/images';
@@ -73,6 +75,10 @@ function updateDocsTable(table: string): void {
   writeFileSync(path, `${text.slice(0, at + begin.length)}\n${table}\n${text.slice(until)}`);
 }
 
+/** The shaded view with one ray per pixel and a plain colour, so that a hit never shows the background's colour. */
+const SHADED_PLAIN = { view: 'shaded', aa: '0', texture: '0', shadows: '0', specular: '0' };
+const BACKGROUND_BYTES = encodeSrgbColour(BACKGROUND).map((c) => Math.round(c * 255)) as [number, number, number];
+
 async function render(params: Record<string, string>) {
   await app.page.evaluate((p) => window.torusApp.set(p), params);
   return readCanvas(app.page);
@@ -88,6 +94,9 @@ describe('accuracy stress suite', () => {
       const reference = renderReference(scene);
       const oursImage = await render(sceneParams(scene, 'robust'));
       const classicImage = await render(sceneParams(scene, 'classic'));
+      // The shaded pipeline is a pipeline of its own: its coverage must agree as well.
+      const shadedImage = await render({ ...sceneParams(scene, 'robust'), ...SHADED_PLAIN });
+      const shaded = scoreCoverage(shadedImage, reference, BACKGROUND_BYTES);
       assertNotBlank(oursImage);
       const ours = scoreNormals(oursImage, reference);
       const classic = scoreNormals(classicImage, reference);
@@ -97,6 +106,7 @@ describe('accuracy stress suite', () => {
       writePng(resolve(OUTPUT_DIR, 'accuracy', `${scene.name}.classic-mistakes.png`), classic.marks);
       expect(ours.score.hits, 'the scene has decided hits to check').toBeGreaterThan(0);
       expect(ours.score).toMatchObject({ falseHits: 0, falseMisses: 0, normalsOff: 0 });
+      expect(shaded, 'the shaded picture’s false hits and misses').toEqual({ falseHits: 0, falseMisses: 0 });
     });
   }
 

@@ -36,23 +36,26 @@ export function referenceNormal(p: Vec3): Vec3 {
   return normalize([p[0] - p[0] / s, p[1], p[2] - p[2] / s]);
 }
 
-/** First t > 0 of o + t·d (|d| = 1) on the torus, by sphere tracing from the bounding sphere. */
+/**
+ * First t > 0 of o + t·d (|d| = 1) on the torus, by sphere tracing from the bounding sphere. The
+ * trace runs along the ray re-origined at its closest approach to the centre, where every
+ * coordinate is O(1) however far the eye is (at 10⁵ radii |o|² would lose the sphere's entry).
+ */
 export function sphereTrace(o: Vec3, d: Vec3, rho: number): { t: number | null; unresolved: boolean } {
-  const b = dot(o, d);
-  const c = dot(o, o) - (1 + rho) ** 2;
-  const disc = b * b - c;
+  const closest = -dot(o, d);
+  const centre = add(o, scale(d, closest));
+  const disc = (1 + rho) ** 2 - dot(centre, centre);
   if (disc <= 0) return { t: null, unresolved: false };
-  const root = Math.sqrt(disc);
-  const far = -b + root;
-  if (far <= 0) return { t: null, unresolved: false };
+  const half = Math.sqrt(disc);
+  if (closest + half <= 0) return { t: null, unresolved: false };
   // Converged within a billionth of the tube radius.
   const epsilon = 1e-9 * rho;
-  let t = Math.max(0, -b - root);
+  let s = Math.max(-closest, -half);
   for (let step = 0; step < MAX_STEPS; step++) {
-    const h = torusDistance(add(o, scale(d, t)), rho);
-    if (Math.abs(h) <= epsilon) return { t, unresolved: false };
-    t += Math.abs(h);
-    if (t > far) return { t: null, unresolved: false };
+    const h = torusDistance(add(centre, scale(d, s)), rho);
+    if (Math.abs(h) <= epsilon) return { t: s + closest, unresolved: false };
+    s += Math.abs(h);
+    if (s > half) return { t: null, unresolved: false };
   }
   return { t: null, unresolved: true };
 }

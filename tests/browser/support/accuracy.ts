@@ -1,5 +1,6 @@
 // Scores a `normal`-view picture against the float64 reference: false hits, false misses and
-// normals more than 2° off, leaving out only the reference's ambiguous pixels.
+// normals more than 2° off, leaving out only the reference's ambiguous pixels; and a shaded
+// picture's coverage (a hit is any pixel that is not the background's colour).
 
 import type { ReferenceImage } from '../../oracles/reference-tracer';
 import { angleDegrees, type Vec3 } from '../../../src/math/vec3';
@@ -66,4 +67,21 @@ export function scoreNormals(image: Image, reference: ReferenceImage): { score: 
     score: { pixels: reference.hit.length, hits, ambiguous, falseHits, falseMisses, normalsOff, maxNormalError },
     marks: { width: image.width, height: image.height, data: marks },
   };
+}
+
+/** False hits and misses of a shaded picture drawn without anti-aliasing, whose misses are `background`. */
+export function scoreCoverage(
+  image: Image,
+  reference: ReferenceImage,
+  background: readonly [number, number, number],
+): { falseHits: number; falseMisses: number } {
+  let falseHits = 0;
+  let falseMisses = 0;
+  for (let k = 0; k < reference.hit.length; k++) {
+    if (reference.ambiguous[k]) continue;
+    const shownHit = [0, 1, 2].some((c) => image.data[k * 4 + c] !== background[c]);
+    if (reference.hit[k] && !shownHit) falseMisses++;
+    if (!reference.hit[k] && shownHit) falseHits++;
+  }
+  return { falseHits, falseMisses };
 }

@@ -1,4 +1,4 @@
-// The accuracy stress scenes: camera distance 1.5 to 2000 radii (fov narrowed so the torus fills
+// The accuracy stress scenes: camera distance 1.5 to 100 000 radii (fov narrowed so the torus fills
 // the frame), r/R 0.002 to 0.95, edge-on, down the axis, inside the hole and the tube, grazing
 // the top of the tube, world scales 1e-3 to 1e3, tilted and spun, square and non-square canvases.
 
@@ -61,6 +61,8 @@ export const STRESS_SCENES: readonly StressScene[] = [
   scene({ name: 'far-200', what: 'camera 200 radii away, r/R 0.1', ratio: 0.1, eye: from(200, -70, 40) }),
   scene({ name: 'far-2000', what: 'camera 2000 radii away', ratio: 0.4, eye: from(2000, 30, 33) }),
   scene({ name: 'far-2000-thin', what: '2000 radii away, r/R 0.03', ratio: 0.03, eye: from(2000, 110, 55) }),
+  scene({ name: 'far-1e4', what: 'camera 10⁴ radii away', ratio: 0.3, eye: from(1e4, 40, 30), fov: 0.03 }),
+  scene({ name: 'far-1e5', what: 'camera 10⁵ radii away, fov 0.01°', ratio: 0.4, eye: from(1e5, -35, 60), fov: 0.01 }),
   scene({ name: 'thin-0.002-whole', what: 'r/R 0.002, whole torus', ratio: 0.002, eye: from(2.2, 10, 50) }),
   scene({
     name: 'thin-0.002-close',
