@@ -1,0 +1,78 @@
+// The animation loop's adaptive quality: on a canvas too large for 30 fps here it lowers the render
+// scale (never below half the CSS-pixel resolution) or defers anti-aliasing; the moment motion
+// stops it draws the full-quality picture, the very one a fresh load of the same state shows; debug
+// views are never reduced.
+
+import type { Page } from 'puppeteer-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { BrowserSession, type AppPage } from './support/browser-session';
+import { pollUntil, waitForFrames, waitForIdle } from './support/waits';
+
+let session: BrowserSession;
+
+beforeAll(async () => {
+  session = await BrowserSession.start();
+});
+
+afterAll(async () => {
+  await session?.close();
+});
+
+/** Large enough that a SwiftShader frame of the defaults takes well over 33 ms. */
+const SIZE = '640x480';
+
+const loopQuality = (page: Page) => page.evaluate(() => window.torusApp.debug.loopQuality());
+
+/** The canvas as the page shows it. */
+async function shownCanvas(page: Page): Promise<Uint8Array> {
+  const canvas = await page.$('canvas');
+  if (!canvas) throw new Error('no canvas');
+  return new Uint8Array(await canvas.screenshot({ type: 'png' }));
+}
+
+describe('adaptive quality', () => {
+  let app: AppPage;
+
+  it('lowers the quality while the torus spins, within the floor', async () => {
+    app = await session.open(`size=${SIZE}`);
+    const seen: { scale: number; antialias: boolean }[] = [];
+    await pollUntil(
+      app.page,
+      'the loop to draw a reduced frame',
+      async () => {
+        const quality = await loopQuality(app.page);
+        seen.push(quality);
+        return quality.scale < 1 || !quality.antialias;
+      },
+      () => `last loop quality ${JSON.stringify(seen.at(-1))}`,
+    );
+    // Half the CSS-pixel resolution at a device pixel ratio of 1.
+    for (const quality of seen) expect(quality.scale).toBeGreaterThanOrEqual(0.5);
+  });
+
+  it('draws the full-quality picture of a fresh load the moment the spin is paused', async () => {
+    await app.page.evaluate(() => window.torusApp.set({ animate: '0' }));
+    await waitForIdle(app.page);
+    expect(await loopQuality(app.page)).toEqual({ scale: 1, antialias: true });
+    const paused = await shownCanvas(app.page);
+    const state = await app.page.evaluate(() => window.torusApp.state());
+    const fresh = await session.open(new URLSearchParams(state).toString());
+    await waitForIdle(fresh.page);
+    expect(Buffer.from(await shownCanvas(fresh.page)).equals(Buffer.from(paused))).toBe(true);
+    await fresh.page.close();
+  });
+
+  it('never reduces a debug view', async () => {
+    await app.page.evaluate(() => window.torusApp.set({ view: 'normal', animate: '1' }));
+    // A shaded frame already in flight may still land; after two more, every frame is the normal view's.
+    await waitForFrames(app.page, await app.page.evaluate(() => window.torusApp.debug.frameCount()), 2);
+    const since = await app.page.evaluate(() => window.torusApp.debug.frameCount());
+    const seen: { scale: number; antialias: boolean }[] = [];
+    await pollUntil(app.page, 'twenty loop frames of the normal view', async () => {
+      seen.push(await loopQuality(app.page));
+      return (await app.page.evaluate(() => window.torusApp.debug.frameCount())) >= since + 20;
+    });
+    expect(seen.filter((quality) => quality.scale !== 1)).toEqual([]);
+    expect(app.problems).toEqual([]);
+  });
+});
