@@ -36,7 +36,7 @@ const report = (error: unknown): void => notices.show(error instanceof Error ? e
 const prefersStill = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 const defaults = { ...DEFAULT_STATE, animate: !prefersStill, stats: !navigator.webdriver };
 const parsed = parseQuery(window.location.search, defaults);
-for (const warning of parsed.warnings) console.warn(warning);
+for (const warning of parsed.warnings) console.warn(warning.message);
 
 const app = new TorusApp(canvas, (message) => notices.show(message), parsed.state);
 const ready = app.start().then(

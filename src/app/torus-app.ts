@@ -5,7 +5,14 @@
 import type { Pixels } from '../gpu/canvas-readback';
 import type { Vec3 } from '../math/vec3';
 import { framePlan, resolveEye, type FramePlan } from '../scene/frame-values';
-import { applyParams, formatQuery, formatState, type ParamInput } from '../scene/params';
+import {
+  applyParams,
+  formatQuery,
+  formatState,
+  type ParamInput,
+  type ParamName,
+  type ParamWarning,
+} from '../scene/params';
 import { shaderVariant, variantKey, withoutAntialiasing } from '../scene/shader-variant';
 import { DEFAULT_STATE, MAX_CANVAS_SIZE, foldPose, type SceneState } from '../scene/state';
 import { AnimationClock } from './animation-clock';
@@ -57,10 +64,13 @@ export class TorusApp {
   onFatal: ((message: string) => void) | null = null;
   /** Told of every frame the animation loop draws: milliseconds (GPU time if `gpu`) and its render scale. */
   onFrame: ((milliseconds: number, gpu: boolean, scale: number) => void) | null = null;
+  /** Told of every value that was not used (after the console). */
+  onWarning: ((warning: ParamWarning) => void) | null = null;
 
+  /** `notify` hears non-fatal news; `about` names the parameter it concerns, if one. */
   constructor(
     private readonly canvas: HTMLCanvasElement,
-    private readonly notify: (message: string) => void,
+    private readonly notify: (message: string, about?: ParamName) => void,
     private state: SceneState,
   ) {}
 
@@ -68,6 +78,7 @@ export class TorusApp {
   async start(): Promise<void> {
     this.gpu = await this.createScene();
     this.state = this.validate(this.state, this.state);
+    this.announce(this.state);
     const sized = new Promise<void>((resolve) => {
       this.sizer = new CanvasSizer(this.canvas, this.maxCanvasSide(), () => {
         resolve();
@@ -192,7 +203,7 @@ export class TorusApp {
       result = applyParams(this.foldPose(previous), entries);
       this.clock.stop();
     }
-    for (const warning of result.warnings) console.warn(warning);
+    for (const warning of result.warnings) this.warn(warning);
     await this.commit(this.validate(result.state, previous));
   }
 
@@ -349,12 +360,19 @@ export class TorusApp {
     if (variantKey(shaderVariant(next)) !== variantKey(shaderVariant(previous))) this.prepareLoopPipelines();
   }
 
-  /** Values the app cannot use are replaced by what it had, with a console warning. */
+  /** Values the app cannot use are replaced by what it had, with a warning. */
   private validate(state: SceneState, base: SceneState): SceneState {
-    return usableState(state, base, {
+    const usable = usableState(state, base, {
       hasPattern: (name) => this.patterns.has(name),
       maxCanvasSide: this.maxCanvasSide(),
     });
+    for (const warning of usable.warnings) this.warn(warning);
+    return usable.state;
+  }
+
+  private warn(warning: ParamWarning): void {
+    console.warn(warning.message);
+    this.onWarning?.(warning);
   }
 
   /** The contract's 4096, or the device's texture limit where that is lower. */
@@ -385,11 +403,15 @@ export class TorusApp {
         const { width, height } = image.downscaledFrom;
         this.notify(
           `The image was ${width}×${height}, larger than this GPU allows (${gpu.maxTextureSize}); it was scaled down to fit.`,
+          'pattern',
         );
       }
       texture = image.texture;
     } catch (error) {
-      this.notify(`The ${name} pattern could not be loaded (${(error as Error).message}); showing a placeholder.`);
+      this.notify(
+        `The ${name} pattern could not be loaded (${(error as Error).message}); showing a placeholder.`,
+        'pattern',
+      );
     }
     if (request !== this.textureRequest) return;
     gpu.renderer.prepareTexture(texture, this.state.filter);

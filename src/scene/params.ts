@@ -150,9 +150,23 @@ export const PARAM_NAMES = Object.keys(PARAMS) as ParamName[];
 
 export type ParamInput = Readonly<Record<string, unknown>>;
 
+/** A value that was not used, and what is used instead. */
+export interface ParamWarning {
+  /** The parameter's name as given (it may be no parameter at all). */
+  readonly name: string;
+  /** The value as given, as text; null for a value that is not text or a number. */
+  readonly value: string | null;
+  /** Why it was not used, as the end of a sentence: "is not a finite number". */
+  readonly reason: string;
+  /** What is used instead, in words or as URL text; null for nothing (an unknown name). */
+  readonly using: string | null;
+  /** The whole story in one line, for the console. */
+  readonly message: string;
+}
+
 export interface ApplyResult {
   readonly state: SceneState;
-  readonly warnings: string[];
+  readonly warnings: ParamWarning[];
   /** Names whose values were accepted. */
   readonly applied: ParamName[];
 }
@@ -175,13 +189,20 @@ function describe(text: string): string {
   return JSON.stringify(shown);
 }
 
+/** A warning about `name`, its console line built from the other parts. */
+export function paramWarning(name: string, value: string | null, reason: string, using: string | null): ParamWarning {
+  const given = value === null ? describe(name) : `${name}=${describe(value)}`;
+  const message = `Ignored ${given}: it ${reason}${using === null ? '' : `; using ${using}`}.`;
+  return { name, value, reason, using, message };
+}
+
 /**
  * Applies named values on top of `base`. Bad values are skipped with a warning; afterwards the
  * cross-parameter rules hold: `r < R` and `r ≥ 1e-4·R` (else `r` falls back), `eye ≠ target`
  * (else both fall back).
  */
 export function applyParams(base: SceneState, input: Iterable<readonly [string, unknown]>): ApplyResult {
-  const warnings: string[] = [];
+  const warnings: ParamWarning[] = [];
   const applied: ParamName[] = [];
   const next: Record<string, unknown> = { ...base };
   const seen = new Set<string>();
@@ -189,16 +210,14 @@ export function applyParams(base: SceneState, input: Iterable<readonly [string, 
     if (seen.has(name)) continue;
     seen.add(name);
     if (!isParamName(name)) {
-      warnings.push(`Unknown parameter ${describe(name)} ignored.`);
+      warnings.push(paramWarning(name, null, 'is no parameter of this page (names are case-sensitive)', null));
       continue;
     }
     const text = inputText(raw);
     const parsed =
       text === null ? fail<never>('has an unsupported type') : (PARAMS[name].parse(text) as Parsed<unknown>);
     if (!parsed.ok) {
-      warnings.push(
-        `Parameter ${name}=${describe(text ?? typeof raw)} ${parsed.reason}; keeping ${formatParam(name, base) ?? 'the default'}.`,
-      );
+      warnings.push(paramWarning(name, text, parsed.reason, formatParam(name, base) ?? 'the default'));
       continue;
     }
     next[PARAMS[name].key] = parsed.value;
@@ -208,19 +227,20 @@ export function applyParams(base: SceneState, input: Iterable<readonly [string, 
   return { state: enforceInvariants(state, base, warnings), warnings, applied };
 }
 
-function enforceInvariants(state: SceneState, base: SceneState, warnings: string[]): SceneState {
+function enforceInvariants(state: SceneState, base: SceneState, warnings: ParamWarning[]): SceneState {
   let result = state;
   const R = result.majorRadius;
   const r = result.minorRadius;
   if (!(r < R && r >= MIN_MINOR_RATIO * R)) {
     const fallback = validMinor(base.minorRadius, R) ? base.minorRadius : DEFAULT_MINOR_RATIO * R;
-    warnings.push(`Minor radius r=${r} must satisfy ${MIN_MINOR_RATIO}·R ≤ r < R with R=${R}; using r=${fallback}.`);
+    const reason = `must satisfy ${MIN_MINOR_RATIO}·R ≤ r < R with R=${R}`;
+    warnings.push(paramWarning('r', String(r), reason, String(fallback)));
     result = { ...result, minorRadius: fallback };
   }
   const eye = result.eye;
   const target = result.target;
   if (eye && eye[0] === target[0] && eye[1] === target[1] && eye[2] === target[2]) {
-    warnings.push('Camera eye equals target; using the default view.');
+    warnings.push(paramWarning('eye', eye.join(','), 'equals the target', 'the default view'));
     result = { ...result, eye: DEFAULT_STATE.eye, target: DEFAULT_STATE.target };
   }
   return result;

@@ -62,7 +62,10 @@ describe('parseQuery', () => {
   it('takes the first of repeated names, and names are case-sensitive', () => {
     const { state, warnings } = parseQuery('fov=30&fov=60&FOV=90');
     expect(state.fov).toBe(30);
-    expect(warnings).toEqual(['Unknown parameter "FOV" ignored.']);
+    expect(warnings.map((w) => w.message)).toEqual([
+      'Ignored "FOV": it is no parameter of this page (names are case-sensitive).',
+    ]);
+    expect(warnings[0]).toMatchObject({ name: 'FOV', value: null, using: null });
   });
 
   const bad: [string, keyof SceneState][] = [
