@@ -32,6 +32,11 @@ export interface ImageSeries {
   close(): Promise<void>;
 }
 
+/** The speeds of the animated pose. */
+function speedsChanged(a: SceneState, b: SceneState): boolean {
+  return a.spinSpeed !== b.spinSpeed || a.tiltSpeed !== b.tiltSpeed || a.lightSpeed !== b.lightSpeed;
+}
+
 export class TorusApp {
   private gpu: GpuSession | null = null;
   private texture: GPUTexture | null = null;
@@ -198,8 +203,9 @@ export class TorusApp {
     const entries = Object.entries(params ?? {});
     const previous = this.state;
     let result = applyParams(previous, entries);
-    if (!result.state.animate && this.clock.running) {
-      // Pausing keeps the pose of this moment: fold it in, then apply the parameters on top.
+    if (this.clock.running && (!result.state.animate || speedsChanged(previous, result.state))) {
+      // Pausing, or a new speed, keeps the pose of this moment: fold it in, then apply the
+      // parameters on top (the clock restarts from it), so that nothing jumps.
       result = applyParams(this.foldPose(previous), entries);
       this.clock.stop();
     }
