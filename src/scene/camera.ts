@@ -45,8 +45,13 @@ export function primaryRayDir(
   return normalize(add(basis.forward, add(scale(basis.right, sx), scale(basis.up, sy))));
 }
 
-/** Margin around the torus's bounding sphere in the fitted view. */
-const FIT_MARGIN = 1.12;
+/**
+ * How much of the picture's half-height (or half-width, whichever is smaller) the torus's bounding
+ * sphere spans in the fitted view, measured on the image plane: the seed's framing (a margin of
+ * 1.12 around the sphere at a 45° field of view), kept for every field of view. Measured as an angle
+ * instead, a wide field of view would leave the torus a speck in the middle of the picture.
+ */
+const FIT_FILL = Math.tan(Math.asin(Math.sin(Math.PI / 8) / 1.12)) / Math.tan(Math.PI / 8);
 
 /** How far from `from` along unit `dir` a point stays within the coordinate box |·| ≤ limit. */
 function reachInBox(from: Vec3, dir: Vec3, limit: number): number {
@@ -56,6 +61,16 @@ function reachInBox(from: Vec3, dir: Vec3, limit: number): number {
     if (dir[k] < 0) reach = Math.min(reach, (-limit - from[k]) / dir[k]);
   }
   return Math.max(0, reach);
+}
+
+/**
+ * Distance from which a sphere of radius `outerRadius` fills FIT_FILL of the picture's smaller
+ * half-extent: the sphere's angular radius theta has tan(theta) = FIT_FILL · tan(half fov).
+ */
+export function fittedDistance(outerRadius: number, fovDegrees: number, aspect: number): number {
+  const tanHalfY = Math.tan((fovDegrees * Math.PI) / 360);
+  const tanHalf = Math.min(tanHalfY, tanHalfY * aspect);
+  return outerRadius / Math.sin(Math.atan(FIT_FILL * tanHalf));
 }
 
 /**
@@ -70,9 +85,7 @@ export function fittedEye(
   fovDegrees: number,
   aspect: number,
 ): Vec3 {
-  const halfY = (fovDegrees * Math.PI) / 360;
-  const halfX = Math.atan(Math.tan(halfY) * aspect);
-  const distance = (outerRadius * FIT_MARGIN) / Math.sin(Math.min(halfX, halfY));
+  const distance = fittedDistance(outerRadius, fovDegrees, aspect);
   let dir = normalize(direction);
   let reach = reachInBox(target, dir, MAX_COORDINATE);
   const back = reachInBox(target, scale(dir, -1), MAX_COORDINATE);

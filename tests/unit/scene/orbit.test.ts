@@ -2,7 +2,8 @@
 // keeps the direction and its limits.
 
 import { describe, expect, it } from 'vitest';
-import { eyeFromPose, orbitEye, orbitPose, zoomEye, MAX_ELEVATION } from '../../../src/scene/orbit';
+import { eyeFromPose, orbitEye, orbitPose, panView, unitsPerPixel, MAX_ELEVATION } from '../../../src/scene/orbit';
+import { zoomEye, zoomLimits } from '../../../src/scene/zoom-limits';
 import { length, sub, type Vec3 } from '../../../src/math/vec3';
 import { seededRandom, uniform } from '../../support/random';
 
@@ -34,12 +35,20 @@ describe('orbit camera', () => {
 
   it('zooms along the line of sight within its limits', () => {
     const target: Vec3 = [0, 0, 0];
-    const eye = zoomEye([0, 3, 4], target, 2, 1);
+    const eye = zoomEye([0, 3, 4], target, 2, zoomLimits(1, 0.4, 45, 1), 1);
     expect(eye[0]).toBeCloseTo(0, 12);
     expect(eye[1]).toBeCloseTo(6, 12);
     expect(eye[2]).toBeCloseTo(8, 12);
-    expect(length(zoomEye([0, 3, 4], target, 1e-9, 1))).toBeCloseTo(1e-3, 12);
-    expect(length(zoomEye([0, 3, 4], target, 1e9, 2))).toBeCloseTo(2e5, 6);
+    expect(length(zoomEye([0, 3, 4], target, 1e-9, zoomLimits(1, 0.4, 45, 1), 1))).toBeCloseTo(1.05 * 1.4, 12);
+  });
+
+  it('pans eye and target together across the view, keeping the target near the torus', () => {
+    const view = { eye: [0, 0, 5] as const, target: [0, 0, 0] as const };
+    const moved = panView(view, 0.3, -0.2, 2);
+    expect(moved.target).toEqual([expect.closeTo(0.3, 12), expect.closeTo(-0.2, 12), expect.closeTo(0, 12)]);
+    expect(sub(moved.eye, moved.target)).toEqual([expect.closeTo(0, 12), expect.closeTo(0, 12), expect.closeTo(5, 12)]);
+    expect(length(panView(view, 40, 30, 2).target)).toBeCloseTo(2, 12);
+    expect(unitsPerPixel(view, 90, 500)).toBeCloseTo(10 / 500, 12);
   });
 });
 
