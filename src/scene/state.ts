@@ -72,7 +72,7 @@ export const DEFAULT_STATE: SceneState = {
   fov: 45,
   tilt: 28,
   spin: 20,
-  light: [50, 40],
+  light: [30, 10],
   lightFrame: 'object',
   pattern: 'checkered',
   texture: true,

@@ -148,7 +148,7 @@ describe('applyParams (torusApp.set)', () => {
 
   it('formats every parameter as a string', () => {
     const formatted = formatState({ ...DEFAULT_STATE, eye: [0, 1, 2], size: { width: 64, height: 32 } });
-    expect(formatted).toMatchObject({ R: '1', eye: '0,1,2', size: '64x32', texture: '1', light: '50,40' });
+    expect(formatted).toMatchObject({ R: '1', eye: '0,1,2', size: '64x32', texture: '1', light: '30,10' });
     for (const value of Object.values(formatted)) expect(typeof value).toBe('string');
   });
 });
