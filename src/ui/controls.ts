@@ -1,8 +1,9 @@
 // The toolbar: pattern menu, Texture toggle, Pause/Play, Reset view. They call the app and follow
-// its state; no GPU calls here. The Texture button's label never changes, `aria-pressed` does.
+// its state; no GPU calls here. The Texture button's label never changes, `aria-pressed` does; the
+// menu always shows a pattern the app has; Reset view is disabled while the view is the default.
 
 import type { Pattern } from '../app/pattern-library';
-import type { SceneState } from '../scene/state';
+import { DEFAULT_STATE, type SceneState } from '../scene/state';
 import { fillOptions } from './select-options';
 
 export interface ControlledApp {
@@ -27,6 +28,12 @@ export function nextPattern(app: ControlledApp): string {
   return list[(at + 1) % list.length]?.name ?? app.getState().pattern;
 }
 
+/** The camera is the default one: nothing for Reset view to do. */
+export function isDefaultView(state: SceneState): boolean {
+  const same = (a: readonly number[], b: readonly number[]) => a.every((v, k) => v === b[k]);
+  return state.eye === null && same(state.target, DEFAULT_STATE.target) && state.fov === DEFAULT_STATE.fov;
+}
+
 export function togglePlaying(app: ControlledApp): Promise<void> {
   return app.set({ animate: app.getState().animate ? '0' : '1' });
 }
@@ -47,9 +54,13 @@ export function bindControls(app: ControlledApp, elements: ControlElements, repo
       );
       listed = patterns.length;
     }
-    if (pattern.value !== state.pattern) pattern.value = state.pattern;
+    // A pattern the app does not have (yet to be checked at start) leaves the choice shown as it is.
+    if (pattern.value !== state.pattern && patterns.some((p) => p.name === state.pattern)) {
+      pattern.value = state.pattern;
+    }
     texture.setAttribute('aria-pressed', String(state.texture));
     pause.textContent = state.animate ? 'Pause' : 'Play';
+    reset.disabled = isDefaultView(state);
   };
   pattern.addEventListener('change', () => void app.set({ pattern: pattern.value }).catch(report));
   texture.addEventListener('click', () => void toggleTexture(app).catch(report));

@@ -1,40 +1,27 @@
 // Builds the settings panel from SETTING_GROUPS: a fieldset per group, each control labelled and
-// usable with the keyboard, following the app's state. Slider moves are sent at most once per
-// animation frame. No GPU calls here.
+// usable with the keyboard, following the app's state, with a note where a control would show
+// nothing in the current state. Every slider move goes to the app at once (the frame loop decides
+// when to draw), so no move waits for a frame and none can be overwritten. No GPU calls here.
 
+import type { Vec3 } from '../math/vec3';
 import type { SceneState } from '../scene/state';
 import { fillOptions } from './select-options';
-import {
-  SETTING_GROUPS,
-  type ChoiceSetting,
-  type ParamValues,
-  type RangeSetting,
-  type Setting,
-  type SwitchSetting,
-} from './settings-spec';
+import { SETTING_GROUPS } from './setting-groups';
+import type { ChoiceSetting, ParamValues, RangeSetting, Setting } from './settings-spec';
+import type { SwitchSetting, WriteContext } from './settings-spec';
+import { STEPS, sliderPosition, sliderValue } from './slider-scale';
 
 export interface SettingsApp {
   getState(): SceneState;
+  currentEye(): Vec3;
   set(params: ParamValues): Promise<void>;
   subscribe(listener: (state: SceneState) => void): void;
 }
 
-const LOG_STEPS = 1000;
-
-function sliderPosition(setting: RangeSetting, value: number): number {
-  if (!setting.log) return value;
-  const clamped = Math.min(setting.max, Math.max(setting.min, value));
-  return Math.round((LOG_STEPS * Math.log(clamped / setting.min)) / Math.log(setting.max / setting.min));
-}
-
-function sliderValue(setting: RangeSetting, position: number): number {
-  if (!setting.log) return position;
-  return setting.min * (setting.max / setting.min) ** (position / LOG_STEPS);
-}
+type Reflect = (state: SceneState) => void;
+type Report = (error: unknown) => void;
 
 const format = (setting: RangeSetting, value: number) => `${value.toFixed(setting.digits)}${setting.unit ?? ''}`;
-
-type Reflect = (state: SceneState) => void;
 
 /** A row holding `input` and its label, the label first unless `labelAfter` (a switch). */
 function labelledRow(setting: Setting, input: HTMLElement, labelAfter = false): HTMLElement {
@@ -49,30 +36,42 @@ function labelledRow(setting: Setting, input: HTMLElement, labelAfter = false): 
   return row;
 }
 
-function rangeControl(setting: RangeSetting, app: SettingsApp, report: (e: unknown) => void): [HTMLElement, Reflect] {
+/** A line of small print under a control or group, described-by for `input`; hidden when empty. */
+function noteLine(id: string, className: string, input?: HTMLElement): HTMLElement {
+  const note = document.createElement('p');
+  note.className = className;
+  note.id = id;
+  note.hidden = true;
+  if (input) input.setAttribute('aria-describedby', [input.getAttribute('aria-describedby'), id].join(' ').trim());
+  return note;
+}
+
+const showNote = (note: HTMLElement, text: string | null) => {
+  note.textContent = text ?? '';
+  note.hidden = !text;
+};
+
+function rangeControl(setting: RangeSetting, app: SettingsApp, report: Report): [HTMLElement, Reflect] {
   const input = document.createElement('input');
   input.type = 'range';
   const row = labelledRow(setting, input);
   input.min = String(setting.log ? 0 : setting.min);
-  input.max = String(setting.log ? LOG_STEPS : setting.max);
+  input.max = String(setting.log ? STEPS : setting.max);
   input.step = String(setting.log ? 1 : (setting.step ?? 'any'));
   const output = document.createElement('output');
   output.htmlFor.add(input.id);
-  let pending: number | null = null;
   input.addEventListener('input', () => {
     const value = sliderValue(setting, Number(input.value));
     output.textContent = format(setting, value);
-    if (pending !== null) return;
-    pending = requestAnimationFrame(() => {
-      pending = null;
-      app.set(setting.write(sliderValue(setting, Number(input.value)), app.getState())).catch(report);
-    });
+    const context: WriteContext = { state: app.getState(), eye: app.currentEye() };
+    app.set(setting.write(value, context)).catch(report);
   });
   row.append(output);
   return [
     row,
     (state) => {
       const value = setting.read(state);
+      // The thumb under the user's hand stays where they put it (a log scale rounds).
       if (document.activeElement !== input) input.value = String(sliderPosition(setting, value));
       input.setAttribute('aria-valuetext', format(setting, value));
       output.textContent = format(setting, value);
@@ -80,7 +79,7 @@ function rangeControl(setting: RangeSetting, app: SettingsApp, report: (e: unkno
   ];
 }
 
-function switchControl(setting: SwitchSetting, app: SettingsApp, report: (e: unknown) => void): [HTMLElement, Reflect] {
+function switchControl(setting: SwitchSetting, app: SettingsApp, report: Report): [HTMLElement, Reflect] {
   const input = document.createElement('input');
   input.type = 'checkbox';
   const row = labelledRow(setting, input, true);
@@ -90,34 +89,60 @@ function switchControl(setting: SwitchSetting, app: SettingsApp, report: (e: unk
   return [row, (state) => void (input.checked = setting.read(state))];
 }
 
-function choiceControl(setting: ChoiceSetting, app: SettingsApp, report: (e: unknown) => void): [HTMLElement, Reflect] {
+function choiceControl(setting: ChoiceSetting, app: SettingsApp, report: Report): [HTMLElement, Reflect] {
   const select = document.createElement('select');
   const row = labelledRow(setting, select);
   fillOptions(select, setting.options);
   select.addEventListener('change', () => {
     app.set(setting.write(select.value)).catch(report);
   });
-  return [row, (state) => void (select.value = setting.read(state))];
+  const describe = setting.describe;
+  if (!describe) return [row, (state) => void (select.value = setting.read(state))];
+  const about = noteLine(`${select.id}-about`, 'setting-about', select);
+  row.append(about);
+  return [
+    row,
+    (state) => {
+      select.value = setting.read(state);
+      showNote(about, describe(select.value));
+    },
+  ];
 }
 
-function control(setting: Setting, app: SettingsApp, report: (e: unknown) => void): [HTMLElement, Reflect] {
-  switch (setting.kind) {
-    case 'range':
-      return rangeControl(setting, app, report);
-    case 'switch':
-      return switchControl(setting, app, report);
-    case 'choice':
-      return choiceControl(setting, app, report);
-  }
+function control(setting: Setting, app: SettingsApp, report: Report): [HTMLElement, Reflect] {
+  const [row, reflect] =
+    setting.kind === 'range'
+      ? rangeControl(setting, app, report)
+      : setting.kind === 'switch'
+        ? switchControl(setting, app, report)
+        : choiceControl(setting, app, report);
+  const explain = setting.note;
+  if (!explain) return [row, reflect];
+  const input = row.querySelector<HTMLElement>('input, select') ?? undefined;
+  const note = noteLine(`setting-${setting.id}-note`, 'setting-note', input);
+  row.append(note);
+  return [
+    row,
+    (state) => {
+      reflect(state);
+      showNote(note, explain(state));
+    },
+  ];
 }
 
-export function buildSettingsPanel(container: HTMLElement, app: SettingsApp, report: (e: unknown) => void): void {
+export function buildSettingsPanel(container: HTMLElement, app: SettingsApp, report: Report): void {
   const reflections: Reflect[] = [];
   for (const group of SETTING_GROUPS) {
     const fieldset = document.createElement('fieldset');
     const legend = document.createElement('legend');
     legend.textContent = group.legend;
     fieldset.append(legend);
+    const explain = group.note;
+    if (explain) {
+      const note = noteLine(`group-${group.legend.toLowerCase()}-note`, 'group-note');
+      fieldset.append(note);
+      reflections.push((state) => showNote(note, explain(state)));
+    }
     for (const setting of group.settings) {
       const [element, reflect] = control(setting, app, report);
       fieldset.append(element);

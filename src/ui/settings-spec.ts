@@ -1,28 +1,33 @@
-// The settings panel's controls: what each one shows of the state and which URL parameters it
-// sets. Sliders for the torus's size keep the framing (the eye moves with R + r) and keep r/R
-// within what the accuracy suite verifies.
+// The kinds of control the settings panel builds: a slider, a switch or a menu, each saying what it
+// shows of the state, which URL parameters it sets, and, where it would change nothing visible in
+// the current state, a note that says why. The controls themselves are in setting-groups.ts.
 
-import { refitEye } from '../scene/orbit';
-import { FILTERS, LIGHT_FRAMES, SHININESS_RANGE, VIEWS, wrapDegrees, type SceneState } from '../scene/state';
+import type { Vec3 } from '../math/vec3';
+import type { SceneState } from '../scene/state';
+import type { SliderScale } from './slider-scale';
 
 export type ParamValues = Record<string, string>;
 
-interface Common {
-  readonly id: string;
-  readonly label: string;
+/** What a control's change is made from: the state, and the camera position in use. */
+export interface WriteContext {
+  readonly state: SceneState;
+  readonly eye: Vec3;
 }
 
-export interface RangeSetting extends Common {
+export interface Common {
+  readonly id: string;
+  readonly label: string;
+  /** Why changing it would show nothing in this state, or null. */
+  readonly note?: (state: SceneState) => string | null;
+}
+
+export interface RangeSetting extends Common, SliderScale {
   readonly kind: 'range';
-  readonly min: number;
-  readonly max: number;
-  /** Logarithmic sliders move by ratios. */
-  readonly log?: boolean;
   readonly step?: number;
   readonly unit?: string;
   readonly digits: number;
   read(state: SceneState): number;
-  write(value: number, state: SceneState): ParamValues;
+  write(value: number, context: WriteContext): ParamValues;
 }
 
 export interface SwitchSetting extends Common {
@@ -34,6 +39,8 @@ export interface SwitchSetting extends Common {
 export interface ChoiceSetting extends Common {
   readonly kind: 'choice';
   readonly options: readonly { readonly value: string; readonly label: string }[];
+  /** A line under the menu about the chosen option. */
+  readonly describe?: (value: string) => string;
   read(state: SceneState): string;
   write(value: string): ParamValues;
 }
@@ -42,156 +49,7 @@ export type Setting = RangeSetting | SwitchSetting | ChoiceSetting;
 
 export interface SettingGroup {
   readonly legend: string;
+  /** Why the whole group would show nothing in this state, or null. */
+  readonly note?: (state: SceneState) => string | null;
   readonly settings: readonly Setting[];
 }
-
-/** r/R the sliders allow: the range the accuracy suite holds to 0 wrong pixels. */
-export const RATIO_RANGE = [0.002, 0.95] as const;
-
-const DEG = '°';
-
-/** New radii, with the eye moved so the torus stays framed (a fitted view refits by itself). */
-function resize(state: SceneState, majorRadius: number, minorRadius: number): ParamValues {
-  const params: ParamValues = { R: String(majorRadius), r: String(minorRadius) };
-  if (state.eye) {
-    const eye = refitEye(state.eye, state.target, state.majorRadius + state.minorRadius, majorRadius + minorRadius);
-    params.eye = eye.join(',');
-  }
-  return params;
-}
-
-const speed = (id: string, label: string, key: 'spinSpeed' | 'tiltSpeed' | 'lightSpeed'): RangeSetting => ({
-  kind: 'range',
-  id,
-  label,
-  min: -180,
-  max: 180,
-  step: 1,
-  unit: `${DEG}/s`,
-  digits: 0,
-  read: (s) => s[key],
-  write: (v) => ({ [key]: String(v) }),
-});
-
-type Flag = 'specular' | 'shadows' | 'aa' | 'stats';
-const toggle = (id: string, label: string, key: Flag): SwitchSetting => ({
-  kind: 'switch',
-  id,
-  label,
-  read: (s) => s[key],
-  write: (on) => ({ [key]: on ? '1' : '0' }),
-});
-
-const choices = (list: readonly string[], labels: Record<string, string> = {}) =>
-  list.map((value) => ({ value, label: labels[value] ?? value }));
-
-export const SETTING_GROUPS: readonly SettingGroup[] = [
-  {
-    legend: 'Shape',
-    settings: [
-      {
-        kind: 'range',
-        id: 'major-radius',
-        label: 'Size R',
-        min: 0.1,
-        max: 10,
-        log: true,
-        digits: 2,
-        read: (s) => s.majorRadius,
-        write: (v, s) => resize(s, v, v * (s.minorRadius / s.majorRadius)),
-      },
-      {
-        kind: 'range',
-        id: 'tube-ratio',
-        label: 'Tube r/R',
-        min: RATIO_RANGE[0],
-        max: RATIO_RANGE[1],
-        log: true,
-        digits: 3,
-        read: (s) => s.minorRadius / s.majorRadius,
-        write: (v, s) => resize(s, s.majorRadius, v * s.majorRadius),
-      },
-    ],
-  },
-  {
-    legend: 'Motion',
-    settings: [
-      speed('spin-speed', 'Spin', 'spinSpeed'),
-      speed('tilt-speed', 'Tilt', 'tiltSpeed'),
-      speed('light-speed', 'Light turn', 'lightSpeed'),
-    ],
-  },
-  {
-    legend: 'Light',
-    settings: [
-      {
-        kind: 'range',
-        id: 'light-azimuth',
-        label: 'Azimuth',
-        min: -180,
-        max: 180,
-        step: 1,
-        unit: DEG,
-        digits: 0,
-        read: (s) => wrapDegrees(s.light[0]),
-        write: (v, s) => ({ light: `${v},${s.light[1]}` }),
-      },
-      {
-        kind: 'range',
-        id: 'light-elevation',
-        label: 'Elevation',
-        min: -90,
-        max: 90,
-        step: 1,
-        unit: DEG,
-        digits: 0,
-        read: (s) => s.light[1],
-        write: (v, s) => ({ light: `${s.light[0]},${v}` }),
-      },
-      {
-        kind: 'choice',
-        id: 'light-frame',
-        label: 'Light moves with',
-        options: choices(LIGHT_FRAMES, { object: 'the torus', world: 'the world' }),
-        read: (s) => s.lightFrame,
-        write: (v) => ({ lightFrame: v }),
-      },
-      toggle('specular', 'Highlights', 'specular'),
-      {
-        kind: 'range',
-        id: 'shininess',
-        label: 'Shininess',
-        min: SHININESS_RANGE[0],
-        max: SHININESS_RANGE[1],
-        log: true,
-        digits: 0,
-        read: (s) => s.shininess,
-        write: (v) => ({ shininess: String(Math.round(v)) }),
-      },
-      toggle('shadows', 'Shadows', 'shadows'),
-    ],
-  },
-  {
-    legend: 'Picture',
-    settings: [
-      {
-        kind: 'choice',
-        id: 'view',
-        label: 'View',
-        options: choices(VIEWS),
-        read: (s) => s.view,
-        write: (v) => ({ view: v }),
-      },
-      {
-        kind: 'choice',
-        id: 'filter',
-        label: 'Filtering',
-        options: choices(FILTERS),
-        read: (s) => s.filter,
-        write: (v) => ({ filter: v }),
-      },
-      toggle('aa', 'Anti-aliasing', 'aa'),
-      toggle('stats', 'Frame time', 'stats'),
-    ],
-  },
-];

@@ -1,11 +1,9 @@
-// The settings panel with the keyboard and the pointer: shape sliders keep the framing and the
-// ratio within what the renderer is verified for, motion sliders set the speeds, switches and
-// menus set their parameters; prefers-reduced-motion starts paused.
+// The settings panel with the keyboard and the pointer: Size R grows the torus in a fixed view, the
+// tube slider keeps the ratio within what the renderer is verified for, motion sliders set the
+// speeds, switches and menus set their parameters; prefers-reduced-motion starts paused.
 
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { orbitPose } from '../../src/scene/orbit';
-import type { Vec3 } from '../../src/math/vec3';
 import { appState, afterTwoFrames, BrowserSession, type AppPage } from './support/browser-session';
 
 let session: BrowserSession;
@@ -24,16 +22,14 @@ async function press(page: Page, selector: string, key: 'ArrowRight' | 'ArrowLef
 }
 
 describe('shape sliders', () => {
-  it('grow R with the keyboard, keeping r/R and the framing', async () => {
+  it('grow R with the keyboard in a fixed view, keeping r/R: the torus grows on screen', async () => {
     const before = await appState(app.page);
     await press(app.page, '#setting-major-radius', 'ArrowRight', 100);
     const after = await appState(app.page);
     const [R0, r0, R1, r1] = [before.R, before.r, after.R, after.r].map(Number) as [number, number, number, number];
     expect(R1).toBeGreaterThan(R0 * 1.5);
     expect(r1 / R1).toBeCloseTo(r0 / R0, 9);
-    const d0 = orbitPose(before.eye!.split(',').map(Number) as unknown as Vec3, [0, 0, 0]).distance;
-    const d1 = orbitPose(after.eye!.split(',').map(Number) as unknown as Vec3, [0, 0, 0]).distance;
-    expect(d1 / d0).toBeCloseTo((R1 + r1) / (R0 + r0), 9);
+    expect(after.eye).toBe(before.eye);
     expect(await app.page.$eval('#setting-major-radius + output', (o) => o.textContent)).toBe(`${R1.toFixed(2)}`);
   });
 
@@ -59,7 +55,7 @@ describe('motion and light', () => {
 
   it('set the light direction and frame, highlights and shadows', async () => {
     await press(app.page, '#setting-light-elevation', 'ArrowLeft', 10);
-    expect((await appState(app.page)).light).toBe('50,30');
+    expect((await appState(app.page)).light).toBe('30,0');
     await app.page.select('#setting-light-frame', 'world');
     expect((await appState(app.page)).lightFrame).toBe('world');
     await app.page.click('#setting-specular');
