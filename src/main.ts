@@ -13,6 +13,7 @@ import { showFatalError } from './ui/fatal-error';
 import { FrameStats } from './ui/frame-stats';
 import { bindImageInput } from './ui/image-input';
 import { Notices } from './ui/notices';
+import { Readout } from './ui/readout';
 import { bindOrbitControls } from './ui/orbit-controls';
 import { buildSettingsPanel } from './ui/settings-panel';
 import { bindShortcuts, listShortcuts } from './ui/shortcuts';
@@ -60,7 +61,7 @@ app.onFatal = (message) => {
   showFatalError(fatalPanel, canvas, message);
 };
 
-const frameStats = new FrameStats(element<HTMLElement>('#frame-stats'));
+const frameStats = new FrameStats(new Readout(element<HTMLElement>('#frame-stats')));
 app.onFrame = (milliseconds, gpu) => frameStats.record(milliseconds, gpu);
 frameStats.show(parsed.state.stats);
 app.subscribe((state) => frameStats.show(state.stats));

@@ -126,7 +126,7 @@ describe('no per-frame allocation', () => {
 });
 
 describe('frame-time display', () => {
-  it('shows GPU milliseconds and frames per second while animating, beside the canvas', async () => {
+  it('shows the frame interval, the rate from the same clock and the GPU time, beside the canvas', async () => {
     const app = await session.open('size=96x96&stats=1');
     await waitInPage(
       app.page,
@@ -135,7 +135,11 @@ describe('frame-time display', () => {
       [],
     );
     const text = await app.page.$eval('#frame-stats', (el) => el.textContent ?? '');
-    expect(text).toMatch(/^(GPU|frame) \d+\.\d ms · \d+ fps$/);
+    const reading = /^frame (\d+\.\d) ms · rate (\d+\.\d) fps · GPU (\d+\.\d) ms( \(wall\))?$/.exec(text);
+    expect(reading, text).not.toBeNull();
+    const [interval, rate] = [Number(reading![1]), Number(reading![2])];
+    // One clock for both: the rate is the inverse of the interval, to the digits shown.
+    expect(Math.abs(rate - 1000 / interval)).toBeLessThanOrEqual(0.05 + (1000 / interval ** 2) * 0.05);
     const overlaps = await app.page.evaluate(() => {
       const a = document.querySelector('#frame-stats')!.getBoundingClientRect();
       const b = document.querySelector('#view')!.getBoundingClientRect();
