@@ -6,7 +6,7 @@ import { TorusApp } from './app/torus-app';
 import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
 import { parseQuery } from './scene/params';
-import { DEFAULT_STATE } from './scene/state';
+import { BUILT_IN_PATTERNS, DEFAULT_STATE } from './scene/state';
 import { bindControls } from './ui/controls';
 import { bindExport, fillExportSizes } from './ui/export-controls';
 import { showFatalError } from './ui/fatal-error';
@@ -17,6 +17,7 @@ import { Readout } from './ui/readout';
 import { bindOrbitControls } from './ui/orbit-controls';
 import { buildSettingsPanel } from './ui/settings-panel';
 import { bindShortcuts, listShortcuts } from './ui/shortcuts';
+import { StateNotices, type WarningSource } from './ui/state-notices';
 import { bindCopyLink, bindUrlSync } from './ui/url-sync';
 import { bindVideoControls } from './ui/video-controls';
 
@@ -30,7 +31,7 @@ const canvas = element<HTMLCanvasElement>('#view');
 const loading = element<HTMLElement>('#loading');
 const fatalPanel = element<HTMLElement>('#fatal');
 const notices = new Notices(element<HTMLElement>('#notices'));
-const report = (error: unknown): void => notices.show(error instanceof Error ? error.message : String(error));
+const report = (error: unknown): void => void notices.show(error instanceof Error ? error.message : String(error));
 
 // Reduced motion starts paused; under automation (tests, benchmarks) the frame-time display
 // starts off, so that it costs nothing unless asked for with stats=1.
@@ -39,11 +40,24 @@ const defaults = { ...DEFAULT_STATE, animate: !prefersStill, stats: !navigator.w
 const parsed = parseQuery(window.location.search, defaults);
 for (const warning of parsed.warnings) console.warn(warning.message);
 
-const app = new TorusApp(canvas, (message) => notices.show(message), parsed.state);
+let stateNotices: StateNotices | null = null;
+const app = new TorusApp(
+  canvas,
+  (message, about) => (about && stateNotices ? stateNotices.about(message, about) : report(message)),
+  parsed.state,
+);
+stateNotices = new StateNotices(notices, app);
+let source: WarningSource = 'link';
+for (const warning of parsed.warnings) stateNotices.warn(warning, source);
+app.onWarning = (warning) => stateNotices.warn(warning, source);
+
+const exportSize = element<HTMLSelectElement>('#export-size');
+fillExportSizes(exportSize, app.maxImageSize);
 const ready = app.start().then(
   () => {
+    source = 'change';
     loading.hidden = true;
-    fillExportSizes(element<HTMLSelectElement>('#export-size'), app.maxImageSize);
+    fillExportSizes(exportSize, app.maxImageSize);
   },
   (error: unknown) => {
     loading.hidden = true;
@@ -85,19 +99,22 @@ const imageFile = element<HTMLInputElement>('#image-file');
 element<HTMLButtonElement>('#add-image').addEventListener('click', () => imageFile.click());
 bindImageInput(imageFile, document.body, app, report);
 
-const status = element<HTMLElement>('#status');
 bindUrlSync(app);
-bindCopyLink(element<HTMLButtonElement>('#copy-link'), element<HTMLInputElement>('#link-field'), status, app);
+const builtIn: readonly string[] = BUILT_IN_PATTERNS;
+bindCopyLink(element<HTMLButtonElement>('#copy-link'), element<HTMLInputElement>('#link-field'), notices, {
+  urlQuery: () => app.urlQuery(),
+  subscribe: (listener) => app.subscribe(listener),
+  showsOwnImage: () => !builtIn.includes(app.getState().pattern),
+});
 bindExport(
   canvas,
   {
-    size: element<HTMLSelectElement>('#export-size'),
+    size: exportSize,
     save: element<HTMLButtonElement>('#save-png'),
     progress: element<HTMLProgressElement>('#export-progress'),
-    status,
   },
   app,
-  report,
+  notices,
 );
 bindVideoControls(
   {

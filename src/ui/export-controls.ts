@@ -1,7 +1,9 @@
 // Save the picture as PNG: at the canvas size or a larger one, rendered off screen by the app
-// (within the device's limits), with a progress bar when it takes more than a moment.
+// (within the device's limits), with a progress bar in a slot kept for it beside the button (so
+// nothing moves when it shows) and the news in the notice area.
 
 import type { Pixels } from '../gpu/canvas-readback';
+import type { Notices } from './notices';
 import { fillOptions } from './select-options';
 
 export interface ExportApp {
@@ -13,7 +15,6 @@ export interface ExportElements {
   readonly size: HTMLSelectElement;
   readonly save: HTMLButtonElement;
   readonly progress: HTMLProgressElement;
-  readonly status: HTMLElement;
 }
 
 const SIZES: readonly [string, number, number][] = [
@@ -34,44 +35,50 @@ export async function encodePng(pixels: Pixels): Promise<Blob> {
   return canvas.convertToBlob({ type: 'image/png' });
 }
 
+/** The sizes this device can render; the choice stays where it still can be made. */
 export function fillExportSizes(select: HTMLSelectElement, maxSize: number): void {
+  const chosen = select.value;
   const fitting = SIZES.filter(([, w, h]) => Math.max(w, h) <= maxSize).map(([label, w, h]) => ({
     value: `${w}x${h}`,
     label,
   }));
   fillOptions(select, [{ value: 'canvas', label: 'Canvas size' }, ...fitting]);
+  if (fitting.some(({ value }) => value === chosen)) select.value = chosen;
 }
 
 export function bindExport(
   canvas: HTMLCanvasElement,
   elements: ExportElements,
   app: ExportApp,
-  report: (error: unknown) => void,
+  notices: Notices,
 ): void {
-  const { size, save, progress, status } = elements;
+  const { size, save, progress } = elements;
   const saveNow = async (): Promise<void> => {
     const [width, height] = size.value === 'canvas' ? [canvas.width, canvas.height] : size.value.split('x').map(Number);
     if (!width || !height) return;
     save.disabled = true;
     const started = performance.now();
+    const rendering = `Rendering ${width} × ${height}…`;
+    let notice: ReturnType<Notices['show']> | null = null;
     const shown = setTimeout(() => {
       progress.hidden = false;
-      status.textContent = `Rendering ${width} × ${height}…`;
+      notice = notices.show(rendering, { key: 'export', kind: 'progress' });
     }, PROGRESS_AFTER_MS);
     try {
       const pixels = await app.renderImage(width, height, (fraction) => {
         progress.value = fraction;
-        if (!progress.hidden) status.textContent = `Rendering ${width} × ${height}… ${Math.round(fraction * 100)} %`;
+        notice?.update(`${rendering} ${Math.round(fraction * 100)} %`);
       });
       const link = document.createElement('a');
       link.href = URL.createObjectURL(await encodePng(pixels));
       link.download = `torus-${width}x${height}.png`;
       link.click();
       setTimeout(() => URL.revokeObjectURL(link.href), 10_000);
-      status.textContent = `Saved ${link.download} (${((performance.now() - started) / 1000).toFixed(1)} s).`;
+      const seconds = ((performance.now() - started) / 1000).toFixed(1);
+      notices.show(`Saved ${link.download} (${seconds} s).`, { key: 'export', kind: 'news' });
     } catch (error) {
-      status.textContent = '';
-      report(error);
+      const why = error instanceof Error ? error.message : String(error);
+      notices.show(`The picture could not be saved: ${why}`, { key: 'export' });
     } finally {
       clearTimeout(shown);
       progress.hidden = true;

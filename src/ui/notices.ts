@@ -1,23 +1,72 @@
-// Non-fatal messages (an image that failed to load, a value that was replaced), shown beside the
-// canvas, never over it. Text only: nothing here is ever parsed as HTML.
+// The page's one notice area (an aria-live list over the top of the stage, so a notice never moves
+// the picture): errors stay until dismissed or replaced, news clears itself after a while, and a
+// notice with a key replaces the one before it with that key instead of piling up. Text only:
+// nothing here is ever parsed as HTML.
 
-const MAX_NOTICES = 4;
+/** How long news ("Saved …", "Link copied") stays. */
+export const NEWS_MS = 8000;
+/** Notices without a key kept at most (the oldest go first). */
+const MAX_UNKEYED = 4;
+
+export interface NoticeOptions {
+  /** A later notice with the same key replaces this one. */
+  readonly key?: string;
+  /** `news` clears itself after NEWS_MS; `error` and `progress` stay until cleared or dismissed. */
+  readonly kind?: 'error' | 'news' | 'progress';
+}
+
+export interface Notice {
+  update(text: string): void;
+  clear(): void;
+  readonly shown: boolean;
+}
 
 export class Notices {
+  private readonly keyed = new Map<string, Notice>();
+
   constructor(private readonly list: HTMLElement) {}
 
-  show(message: string): void {
+  show(text: string, options: NoticeOptions = {}): Notice {
+    const { key, kind = 'error' } = options;
+    if (key !== undefined) this.keyed.get(key)?.clear();
     const item = document.createElement('li');
-    const text = document.createElement('span');
-    text.textContent = message;
+    item.className = `notice ${kind}`;
+    if (key !== undefined) item.dataset.key = key;
+    const message = document.createElement('span');
+    message.textContent = text;
     const dismiss = document.createElement('button');
     dismiss.type = 'button';
     dismiss.className = 'dismiss';
     dismiss.textContent = '×';
     dismiss.setAttribute('aria-label', 'Dismiss notice');
-    dismiss.addEventListener('click', () => item.remove());
-    item.append(text, dismiss);
+    item.append(message, dismiss);
     this.list.append(item);
-    while (this.list.children.length > MAX_NOTICES) this.list.firstElementChild?.remove();
+    let timer: ReturnType<typeof setTimeout> | null = null;
+    const notice: Notice = {
+      update: (next) => void (message.textContent = next),
+      clear: () => {
+        if (timer !== null) clearTimeout(timer);
+        item.remove();
+        if (key !== undefined && this.keyed.get(key) === notice) this.keyed.delete(key);
+      },
+      get shown() {
+        return item.isConnected;
+      },
+    };
+    dismiss.addEventListener('click', () => notice.clear());
+    if (kind === 'news') timer = setTimeout(() => notice.clear(), NEWS_MS);
+    if (key !== undefined) this.keyed.set(key, notice);
+    else this.dropOldUnkeyed();
+    return notice;
+  }
+
+  /** Clears the notice with this key, if one is shown. */
+  clear(key: string): void {
+    this.keyed.get(key)?.clear();
+  }
+
+  private dropOldUnkeyed(): void {
+    const unkeyed = [...this.list.children].filter((child) => !(child as HTMLElement).dataset.key);
+    for (const old of unkeyed.slice(0, Math.max(0, unkeyed.length - MAX_UNKEYED))) old.remove();
   }
 }

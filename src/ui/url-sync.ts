@@ -1,9 +1,17 @@
 // Every setting lives in the URL: the address is replaced (never pushed, so the history does not
-// fill up) a moment after the state changes, and "Copy link" copies this moment's picture.
+// fill up) a moment after the state changes, and "Copy link" copies this moment's picture. Its
+// notice lasts until the picture changes (the link no longer shows it) or a few seconds pass.
+
+import type { Notices } from './notices';
 
 export interface LinkedApp {
   urlQuery(): string;
   subscribe(listener: () => void): void;
+}
+
+export interface CopiedApp extends LinkedApp {
+  /** The pattern shown is one of the user's own images, which a link cannot carry. */
+  showsOwnImage(): boolean;
 }
 
 const DELAY_MS = 200;
@@ -29,22 +37,37 @@ export function bindUrlSync(app: LinkedApp): void {
 export function bindCopyLink(
   button: HTMLButtonElement,
   field: HTMLInputElement,
-  status: HTMLElement,
-  app: LinkedApp,
+  notices: Notices,
+  app: CopiedApp,
 ): void {
+  let copied: string | null = null;
+  app.subscribe(() => {
+    if (copied !== null && currentLink(app) !== copied) {
+      notices.clear('link');
+      field.hidden = true;
+      copied = null;
+    }
+  });
   const copy = async (): Promise<void> => {
     const link = currentLink(app);
     history.replaceState(history.state, '', link);
+    const own = app.showsOwnImage()
+      ? ' Your own image stays on this device: the link opens with a built-in pattern instead.'
+      : '';
     try {
       await navigator.clipboard.writeText(link);
-      status.textContent = 'Link copied. Links carry built-in patterns only; your own images stay on this device.';
       field.hidden = true;
+      notices.show(`Link copied.${own}`, { key: 'link', kind: 'news' });
     } catch {
       field.value = link;
       field.hidden = false;
       field.select();
-      status.textContent = 'Copy the link from the field (the clipboard was not available).';
+      notices.show(`Copy the link from the field below the button (the clipboard was not available).${own}`, {
+        key: 'link',
+        kind: 'news',
+      });
     }
+    copied = link;
   };
   button.addEventListener('click', () => void copy());
 }

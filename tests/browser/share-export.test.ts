@@ -31,7 +31,7 @@ async function waitForFile(name: string): Promise<string> {
   try {
     return await downloads.saved(name);
   } catch (error) {
-    const said = await app.page.$eval('#status', (s) => s.textContent);
+    const said = await app.page.$eval('#notices', (s) => s.textContent);
     throw new Error(`${(error as Error).message} Found ${downloads.listed().join(', ')}; the page said ${said}`, {
       cause: error,
     });
@@ -60,20 +60,19 @@ describe('the address', () => {
 
 describe('Copy link', () => {
   it('copies a link that reproduces the paused picture exactly', async () => {
-    // A fixed drawing buffer: the notices and status line may move the page's layout.
     await app.page.evaluate(() =>
       window.torusApp.set({ animate: '0', eye: '2.1,1.7,3.2', texture: '1', spinSpeed: '31', size: '320x240' }),
     );
     await app.page.click('#copy-link');
+    // No own image on the page: the notice says nothing about them.
     await waitInPage(
       app.page,
-      'the status line to say the link was copied',
-      () => /Link copied|Copy the link/.test(document.querySelector('#status')?.textContent ?? ''),
+      'the notice that the link was copied',
+      () => document.querySelector('#notices')?.textContent === 'Link copied.×',
       [],
     );
     const link = await app.page.evaluate(() => navigator.clipboard.readText());
     expect(link).toMatch(/^http:\/\/127\.0\.0\.1:\d+\/torus-tracer\/\?/);
-    expect(await app.page.$eval('#status', (s) => s.textContent)).toMatch(/Link copied.*built-in patterns only/);
     const original = await readCanvas(app.page);
     const copy = await session.open(link.slice(session.url().length + 1), VIEWPORT);
     const reopened = await readCanvas(copy.page);
@@ -94,7 +93,12 @@ describe('Save PNG', () => {
     await app.page.click('#save-png');
     const saved = readPng(await waitForFile(`torus-${shown.width}x${shown.height}.png`));
     expect(compareImages(saved, shown, 0).differing).toBe(0);
-    expect(await app.page.$eval('#status', (s) => s.textContent)).toMatch(/^Saved torus-\d+x\d+\.png/);
+    await waitInPage(
+      app.page,
+      'the notice that the picture was saved',
+      () => /^Saved torus-\d+x\d+\.png/.test(document.querySelector('#notices')?.textContent ?? ''),
+      [],
+    );
   });
 
   it('saves 3840 × 2160, off screen, showing progress while it renders', async () => {
