@@ -7,11 +7,14 @@ import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
 import { parseQuery } from './scene/params';
 import { BUILT_IN_PATTERNS, DEFAULT_STATE } from './scene/state';
+import { bindGlideSwitch, CameraMover } from './ui/camera-mover';
 import { bindControls } from './ui/controls';
 import { bindExport, fillExportSizes } from './ui/export-controls';
 import { showFatalError } from './ui/fatal-error';
+import { FocusOrigin } from './ui/focus-origin';
 import { FrameStats } from './ui/frame-stats';
 import { bindImageInput } from './ui/image-input';
+import { pageShortcuts } from './ui/key-map';
 import { Notices } from './ui/notices';
 import { Readout } from './ui/readout';
 import { bindOrbitControls } from './ui/orbit-controls';
@@ -91,9 +94,12 @@ bindControls(
   report,
 );
 buildSettingsPanel(element<HTMLElement>('#settings-body'), app, report);
-listShortcuts(element<HTMLElement>('#shortcuts'));
-bindShortcuts(app, report);
-bindOrbitControls(canvas, app, report);
+const mover = new CameraMover(canvas, app, report);
+bindGlideSwitch(element<HTMLInputElement>('#camera-glide'), element<HTMLElement>('#camera-glide-note'), mover);
+bindOrbitControls(canvas, mover, app, report);
+const shortcuts = pageShortcuts(app, mover);
+bindShortcuts(shortcuts, canvas, new FocusOrigin(document), report);
+listShortcuts(element<HTMLElement>('#keys'), shortcuts);
 
 const imageFile = element<HTMLInputElement>('#image-file');
 element<HTMLButtonElement>('#add-image').addEventListener('click', () => imageFile.click());

@@ -7,8 +7,6 @@ import { cameraBasis } from './camera';
 
 /** Elevation stops short of the poles, where the contract's camera basis flips. */
 export const MAX_ELEVATION = 89;
-export const MIN_DISTANCE_RATIO = 1e-3;
-export const MAX_DISTANCE_RATIO = 1e5;
 
 export interface OrbitPose {
   readonly distance: number;
@@ -35,22 +33,6 @@ export function orbitEye(eye: Vec3, target: Vec3, deltaAzimuth: number, deltaEle
   const pose = orbitPose(eye, target);
   const elevation = Math.max(-MAX_ELEVATION, Math.min(MAX_ELEVATION, pose.elevation + deltaElevation));
   return eyeFromPose(target, { ...pose, azimuth: pose.azimuth + deltaAzimuth, elevation });
-}
-
-/** Scales the eye's distance from the target by `factor`, within [1e-3, 1e5]·R. */
-export function zoomEye(eye: Vec3, target: Vec3, factor: number, majorRadius: number): Vec3 {
-  const offset = sub(eye, target);
-  const distance = length(offset);
-  const next = Math.max(
-    MIN_DISTANCE_RATIO * majorRadius,
-    Math.min(MAX_DISTANCE_RATIO * majorRadius, distance * factor),
-  );
-  return add(target, scale(offset, next / distance));
-}
-
-/** Keeps the framing when the torus changes size: the eye's distance scales with R + r. */
-export function refitEye(eye: Vec3, target: Vec3, oldOuterRadius: number, newOuterRadius: number): Vec3 {
-  return add(target, scale(sub(eye, target), newOuterRadius / oldOuterRadius));
 }
 
 /** A camera: where the eye is and what it looks at. */

@@ -1,77 +1,77 @@
-// Camera by pointer: drag to orbit the eye about the target, wheel or pinch to zoom, double-click
-// to reset. Mouse, pen and touch all arrive as pointer events (the canvas has touch-action: none).
-// Moves are coalesced into at most one state change per animation frame.
+// Camera by pointer: drag to orbit the eye about the target; right-, middle- or Shift-drag, or a
+// two-finger drag, to pan; wheel or pinch to zoom; double-click to reset. Mouse, pen and touch all
+// arrive as pointer events (the canvas has touch-action: none, so the page never scrolls under a
+// swipe). The moves themselves, their limits and the glide are the CameraMover's.
 
-import type { Vec3 } from '../math/vec3';
-import { orbitEye, zoomEye } from '../scene/orbit';
-import type { SceneState } from '../scene/state';
-
-export interface CameraApp {
-  getState(): SceneState;
-  currentEye(): Vec3;
-  set(params: Record<string, string>): Promise<void>;
-  resetView(): Promise<void>;
-}
+import type { CameraApp, CameraMover } from './camera-mover';
 
 /** Degrees of orbit per CSS pixel dragged. */
-const DEGREES_PER_PIXEL = 0.4;
+export const DEGREES_PER_PIXEL = 0.4;
 /** Zoom factor per wheel pixel: e^(deltaY · ZOOM_RATE). */
-const ZOOM_RATE = 0.0015;
+export const ZOOM_RATE = 0.0015;
 const LINE_PIXELS = 16;
 
-export function bindOrbitControls(canvas: HTMLCanvasElement, app: CameraApp, report: (error: unknown) => void): void {
-  const pointers = new Map<number, { x: number; y: number }>();
-  // The eye to send at the next animation frame; moves before then build on it.
-  let pending: Vec3 | null = null;
-  let frame: number | null = null;
+type Point = { x: number; y: number };
 
-  const move = (eye: Vec3) => {
-    pending = eye;
-    if (frame !== null) return;
-    frame = requestAnimationFrame(() => {
-      frame = null;
-      const next = pending;
-      pending = null;
-      if (next) app.set({ eye: next.join(',') }).catch(report);
-    });
+export function bindOrbitControls(
+  canvas: HTMLCanvasElement,
+  mover: CameraMover,
+  app: CameraApp,
+  report: (error: unknown) => void,
+): void {
+  const pointers = new Map<number, Point>();
+  let mode: 'orbit' | 'pan' = 'orbit';
+  const centre = (): Point | null => {
+    const [a, b] = [...pointers.values()];
+    return a && b ? { x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 } : null;
   };
-  const baseEye = () => pending ?? app.currentEye();
   const spread = () => {
     const [a, b] = [...pointers.values()];
     return a && b ? Math.hypot(a.x - b.x, a.y - b.y) : 0;
   };
 
   canvas.addEventListener('pointerdown', (event) => {
-    if (event.pointerType === 'mouse' && event.button !== 0) return;
+    if (event.pointerType === 'mouse' && event.button > 2) return;
+    mover.grab();
     canvas.setPointerCapture(event.pointerId);
+    if (pointers.size === 0) mode = event.button === 0 && !event.shiftKey ? 'orbit' : 'pan';
     pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
   });
   canvas.addEventListener('pointermove', (event) => {
     const last = pointers.get(event.pointerId);
     if (!last) return;
-    const { target, majorRadius } = app.getState();
+    const next = { x: event.clientX, y: event.clientY };
     if (pointers.size === 1) {
-      const dx = event.clientX - last.x;
-      const dy = event.clientY - last.y;
-      pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
-      move(orbitEye(baseEye(), target, -dx * DEGREES_PER_PIXEL, dy * DEGREES_PER_PIXEL));
-    } else {
-      const before = spread();
-      pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
-      const after = spread();
-      if (before > 0 && after > 0) move(zoomEye(baseEye(), target, before / after, majorRadius));
+      pointers.set(event.pointerId, next);
+      const dx = next.x - last.x;
+      const dy = next.y - last.y;
+      if (mode === 'orbit') mover.orbit(-dx * DEGREES_PER_PIXEL, dy * DEGREES_PER_PIXEL, event.timeStamp);
+      else mover.pan(dx, dy);
+      return;
     }
+    // Two fingers: the change of their spread zooms, the move of their midpoint pans.
+    const [before, middle] = [spread(), centre()];
+    pointers.set(event.pointerId, next);
+    const [after, moved] = [spread(), centre()];
+    if (before > 0 && after > 0) mover.zoom(before / after);
+    if (middle && moved) mover.pan(moved.x - middle.x, moved.y - middle.y);
   });
-  const release = (event: PointerEvent) => pointers.delete(event.pointerId);
+  const release = (event: PointerEvent) => {
+    if (!pointers.delete(event.pointerId)) return;
+    if (pointers.size === 0 && mode === 'orbit') mover.release(event.timeStamp);
+    // After a pinch the remaining finger pans on, without a jump in mode.
+    if (pointers.size === 1) mode = 'pan';
+  };
   canvas.addEventListener('pointerup', release);
   canvas.addEventListener('pointercancel', release);
+  canvas.addEventListener('contextmenu', (event) => event.preventDefault());
   canvas.addEventListener(
     'wheel',
     (event) => {
       event.preventDefault();
+      mover.grab();
       const pixels = event.deltaMode === WheelEvent.DOM_DELTA_LINE ? event.deltaY * LINE_PIXELS : event.deltaY;
-      const { target, majorRadius } = app.getState();
-      move(zoomEye(baseEye(), target, Math.exp(pixels * ZOOM_RATE), majorRadius));
+      mover.zoom(Math.exp(pixels * ZOOM_RATE));
     },
     { passive: false },
   );

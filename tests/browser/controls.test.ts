@@ -89,8 +89,10 @@ describe('Texture button', () => {
     await expectPicture(app.page, 'texture-off');
   });
 
-  it('turns it back on with Space and off again with Enter', async () => {
-    await app.page.focus('#texture');
+  it('turns it back on with Space and off again with Enter, once reached with the keyboard', async () => {
+    await app.page.focus('#pattern');
+    await app.page.keyboard.press('Tab');
+    expect(await focused(app.page)).toBe('texture');
     await app.page.keyboard.press('Space');
     expect(await pressed(app.page)).toBe('true');
     await expectPicture(app.page, 'checkered');
