@@ -14,6 +14,8 @@ export class FocusOrigin {
     const released = () => setTimeout(() => (this.pressing = false), 0);
     root.addEventListener('pointerup', released, true);
     root.addEventListener('pointercancel', released, true);
+    // A key means the keyboard is in use, even if a release went missing (a dialog took it).
+    root.addEventListener('keydown', () => (this.pressing = false), true);
     root.addEventListener(
       'focusin',
       (event) => {
