@@ -16,9 +16,11 @@ import { FrameStats } from './ui/frame-stats';
 import { bindImageInput } from './ui/image-input';
 import { pageShortcuts } from './ui/key-map';
 import { Notices } from './ui/notices';
-import { Readout } from './ui/readout';
 import { bindOrbitControls } from './ui/orbit-controls';
+import { bindPanelToggle } from './ui/panel-toggle';
+import { Readout } from './ui/readout';
 import { buildSettingsPanel } from './ui/settings-panel';
+import { bindStageClearance } from './ui/stage-clearance';
 import { bindShortcuts, listShortcuts } from './ui/shortcuts';
 import { StateNotices, type WarningSource } from './ui/state-notices';
 import { bindCopyLink, bindUrlSync } from './ui/url-sync';
@@ -31,6 +33,7 @@ function element<T extends HTMLElement>(selector: string): T {
 }
 
 const canvas = element<HTMLCanvasElement>('#view');
+bindStageClearance(element<HTMLElement>('#stage'), element<HTMLElement>('.viewport'), canvas);
 const loading = element<HTMLElement>('#loading');
 const fatalPanel = element<HTMLElement>('#fatal');
 const notices = new Notices(element<HTMLElement>('#notices'));
@@ -79,7 +82,10 @@ app.onFatal = (message) => {
 };
 
 const frameStats = new FrameStats(new Readout(element<HTMLElement>('#frame-stats')));
-app.onFrame = (milliseconds, gpu) => frameStats.record(milliseconds, gpu);
+app.onFrame = (milliseconds, gpu, scale) => {
+  frameStats.note({ scale: `${Math.round(scale * 100)} %` });
+  frameStats.record(milliseconds, gpu);
+};
 frameStats.show(parsed.state.stats);
 app.subscribe((state) => frameStats.show(state.stats));
 
@@ -93,7 +99,9 @@ bindControls(
   },
   report,
 );
+bindPanelToggle(element<HTMLButtonElement>('#settings-toggle'), element<HTMLElement>('#panel'));
 buildSettingsPanel(element<HTMLElement>('#settings-body'), app, report);
+
 const mover = new CameraMover(canvas, app, report);
 bindGlideSwitch(element<HTMLInputElement>('#camera-glide'), element<HTMLElement>('#camera-glide-note'), mover);
 bindOrbitControls(canvas, mover, app, report);
@@ -135,4 +143,8 @@ bindVideoControls(
     status: element<HTMLElement>('#video-status'),
   },
   app,
+);
+// The recorder keeps its own status line; the page shows it in the notice area.
+notices.mirror(element<HTMLElement>('#video-status'), 'video', (text) =>
+  /^(Preparing|Recording)/.test(text) ? 'progress' : /^(Saved|Video cancelled)/.test(text) ? 'news' : 'error',
 );

@@ -1,7 +1,7 @@
 // The frame-time display: from the frames the animation loop drew in the last second, the mean
 // interval between them and its inverse, the rate (one clock, performance.now(), for both), and
 // beside them the mean GPU time of a frame (from timestamp queries; where there are none, the wall
-// time from submit to done, marked "(wall)"). More readings (a render scale) can join them.
+// time from submit to done, marked "(wall)"), then the readings others add (the render scale).
 
 import type { Readings, Readout } from './readout';
 
@@ -51,10 +51,9 @@ export class FrameStats {
     this.readout.hidden = !visible;
   }
 
-  /** Adds or updates readings of its own beside the frame times. */
+  /** Adds or updates readings of its own beside the frame times, shown at the next refresh. */
   note(readings: Readings): void {
     this.extra = { ...this.extra, ...readings };
-    this.render(performance.now());
   }
 
   /** One frame finished at `now` (performance.now()), its GPU work taking `milliseconds`. */

@@ -8,16 +8,19 @@ export const NEWS_MS = 8000;
 /** Notices without a key kept at most (the oldest go first). */
 const MAX_UNKEYED = 4;
 
+/** `news` clears itself after NEWS_MS; `error` and `progress` stay until cleared or dismissed. */
+export type NoticeKind = 'error' | 'news' | 'progress';
+
 export interface NoticeOptions {
   /** A later notice with the same key replaces this one. */
   readonly key?: string;
-  /** `news` clears itself after NEWS_MS; `error` and `progress` stay until cleared or dismissed. */
-  readonly kind?: 'error' | 'news' | 'progress';
+  readonly kind?: NoticeKind;
 }
 
 export interface Notice {
   update(text: string): void;
   clear(): void;
+  readonly kind: NoticeKind;
   readonly shown: boolean;
 }
 
@@ -43,6 +46,7 @@ export class Notices {
     this.list.append(item);
     let timer: ReturnType<typeof setTimeout> | null = null;
     const notice: Notice = {
+      kind,
       update: (next) => void (message.textContent = next),
       clear: () => {
         if (timer !== null) clearTimeout(timer);
@@ -63,6 +67,22 @@ export class Notices {
   /** Clears the notice with this key, if one is shown. */
   clear(key: string): void {
     this.keyed.get(key)?.clear();
+  }
+
+  /**
+   * Shows the text of `status`, a status line another part of the page keeps (the video
+   * recorder's), as the notice `key` whenever it changes: progress is updated in place, and
+   * empty text clears the notice.
+   */
+  mirror(status: HTMLElement, key: string, kindOf: (text: string) => NoticeKind): void {
+    const follow = () => {
+      const text = status.textContent ?? '';
+      const shown = this.keyed.get(key);
+      if (!text) this.clear(key);
+      else if (shown?.shown && shown.kind === 'progress' && kindOf(text) === 'progress') shown.update(text);
+      else this.show(text, { key, kind: kindOf(text) });
+    };
+    new MutationObserver(follow).observe(status, { childList: true, characterData: true, subtree: true });
   }
 
   private dropOldUnkeyed(): void {

@@ -22,8 +22,8 @@ const isParam = (name: string): name is ParamName => (PARAM_NAMES as readonly st
 
 /** The sentence a person reads for one warning. */
 export function warningText(warning: ParamWarning, source: WarningSource): string {
-  const name = quoted(warning.name) ?? 'a parameter';
-  const value = quoted(warning.value) ?? 'a value that cannot be shown';
+  const name = quoted(warning.name) ?? 'whose name cannot be shown';
+  const value = quoted(warning.value) ?? 'value';
   const using = warning.using === null ? '' : `; using ${warning.using}`;
   const subject = isParam(warning.name) ? `${warning.name} ${value}` : `parameter ${name}`;
   const start = source === 'link' ? `The link's ${subject}` : `The ${subject}`;
@@ -73,7 +73,7 @@ export class StateNotices {
     const first = unknown[0];
     if (!first) return;
     const names = unknown.map(([w]) => quoted(w.name)).filter((n): n is string => n !== null);
-    const listed = names.length > 0 ? names.join(', ') : 'that cannot be shown';
+    const listed = names.length > 0 ? names.join(', ') : 'whose names cannot be shown';
     const plural = unknown.length > 1 ? 'parameters' : 'parameter';
     const start = first[1] === 'link' ? `The link's ${plural}` : `The ${plural}`;
     const text = `${start} ${listed} ${unknown.length > 1 ? 'were' : 'was'} ignored: ${unknown.length > 1 ? 'they are' : 'it is'} no parameter of this page (names are case-sensitive).`;

@@ -135,7 +135,9 @@ describe('frame-time display', () => {
       [],
     );
     const text = await app.page.$eval('#frame-stats', (el) => el.textContent ?? '');
-    const reading = /^frame (\d+\.\d) ms · rate (\d+\.\d) fps · GPU (\d+\.\d) ms( \(wall\))?$/.exec(text);
+    const reading = /^frame (\d+\.\d) ms · rate (\d+\.\d) fps · GPU (\d+\.\d) ms( \(wall\))?( · scale \d+ %)?$/.exec(
+      text,
+    );
     expect(reading, text).not.toBeNull();
     const [interval, rate] = [Number(reading![1]), Number(reading![2])];
     // One clock for both: the rate is the inverse of the interval, to the digits shown.

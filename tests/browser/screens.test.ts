@@ -1,6 +1,7 @@
 // Screens: the canvas follows devicePixelRatio (a 2× display gets a 2× drawing buffer), a
 // phone-sized viewport keeps every control reachable without sideways scrolling, and an
-// automated accessibility check (axe-core) finds no violations on desktop or phone layouts.
+// automated accessibility check (axe-core) finds no violations on desktop or phone layouts, with
+// the settings open, with notices and with the frame-time readout.
 
 import { createRequire } from 'node:module';
 import type { Page } from 'puppeteer-core';
@@ -97,6 +98,31 @@ describe('accessibility (axe-core)', () => {
       await app.page.close();
     });
   }
+
+  it('has no violations on the phone layout with the settings open', async () => {
+    const app = await session.open('animate=0&aa=0', {
+      width: 390,
+      height: 844,
+      beforeNavigation: (page) => page.setBypassCSP(true),
+    });
+    await app.page.click('#settings-toggle');
+    expect(await app.page.$eval('#panel', (p) => (p as HTMLElement).hidden)).toBe(false);
+    expect(await axeViolations(app.page)).toEqual([]);
+    await app.page.close();
+  });
+
+  it('has no violations with a fixed size, notices of ignored values and the frame-time readout', async () => {
+    const app = await session.open('size=200x150&animate=1&stats=1&pattern=plaid&fov=wide', {
+      width: 1280,
+      height: 800,
+      beforeNavigation: (page) => page.setBypassCSP(true),
+    });
+    await app.page.waitForFunction(() => /fps/.test(document.querySelector('#frame-stats')?.textContent ?? ''), {
+      timeout: 60_000,
+    });
+    expect(await axeViolations(app.page)).toEqual([]);
+    await app.page.close();
+  });
 
   it('has no violations with a notice shown', async () => {
     const app = await session.open('animate=0&fov=wide', {

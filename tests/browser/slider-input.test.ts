@@ -1,7 +1,8 @@
-// Every slider change ends in the state, whatever the frame rate: quick clicks on the Tilt slider
-// while the torus animates (frames take hundreds of milliseconds under SwiftShader), a change
-// that lands together with another one before the next frame, and a run of key presses. Each
-// value is in the state as soon as the input event is handled, not a frame later.
+// Every slider change ends in the state, whatever the frame rate: quick clicks (1280 × 800) and
+// taps (390 × 844) on the Tilt slider while the torus animates (frames take hundreds of
+// milliseconds under SwiftShader), a change that lands together with another one before the next
+// frame, and a run of key presses. Each value is in the state as soon as its input event is
+// handled, not a frame later.
 
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -75,5 +76,31 @@ describe('the Tilt slider while animating', () => {
     for (let k = 0; k < 40; k++) await app.page.keyboard.press('ArrowRight');
     expect((await appState(app.page)).tiltSpeed).toBe(String(-180 + 40));
     expect(app.problems).toEqual([]);
+  });
+});
+
+describe('the Tilt slider by touch on a phone, while animating', () => {
+  it('keeps the last of three quick taps', async () => {
+    const phone = await session.open('', {
+      width: 390,
+      height: 844,
+      beforeNavigation: (page) => page.setViewport({ width: 390, height: 844, isMobile: true, hasTouch: true }),
+    });
+    const toggle = (await (await phone.page.$('#settings-toggle'))!.boundingBox())!;
+    await phone.page.touchscreen.tap(toggle.x + toggle.width / 2, toggle.y + toggle.height / 2);
+    await phone.page.waitForFunction(() => !(document.querySelector('#panel') as HTMLElement).hidden, {
+      timeout: 5000,
+    });
+    await phone.page.$eval(TILT, (el) => el.scrollIntoView({ block: 'center' }));
+    const values: number[] = [];
+    for (const target of [-60, -84, -108]) {
+      const { x, y } = await trackPoint(phone.page, target);
+      await phone.page.touchscreen.tap(x, y);
+      values.push(Number(await phone.page.$eval(TILT, (input) => (input as HTMLInputElement).value)));
+    }
+    expect(values[2]).toBeLessThan(-100);
+    expect(Number((await appState(phone.page)).tiltSpeed)).toBe(values[2]);
+    expect(phone.problems).toEqual([]);
+    await phone.page.close();
   });
 });
