@@ -70,8 +70,14 @@ export function listShortcuts(container: HTMLElement, shortcuts: readonly Shortc
     if (seen.has(label)) continue;
     seen.add(label);
     const term = document.createElement('dt');
-    for (const [k, part] of label.split(' ').entries()) {
+    const parts = label.split(' ');
+    for (const [k, part] of parts.entries()) {
       if (k > 0) term.append(' ');
+      // A + between two keys means "together" (Shift + arrows); a + on its own is the key.
+      if (part === '+' && k > 0 && k < parts.length - 1) {
+        term.append('+');
+        continue;
+      }
       const key = document.createElement('kbd');
       key.textContent = part;
       term.append(key);

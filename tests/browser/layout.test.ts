@@ -262,7 +262,11 @@ describe('while loading', () => {
       headings: [...document.querySelectorAll('h2, dl')].filter((el) => el.textContent?.trim() === '').length,
       loading: document.querySelector('#loading')?.textContent,
     }));
-    expect(before).toEqual({ menus: ['Checkered', 'Canvas size'], headings: 0, loading: 'Loading the ray tracer…' });
+    expect(before).toEqual({
+      menus: ['Checkered', 'Canvas size', '30 fps', 'High', 'Auto'],
+      headings: 0,
+      loading: 'Loading the ray tracer…',
+    });
     release();
     await loaded;
     await page.evaluate(() => window.torusApp.ready);

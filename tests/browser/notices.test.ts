@@ -1,7 +1,8 @@
 // The notice area with real input at 1280 × 800 and 390 × 844: every value a link asks for that
 // cannot be used is named once, in words, and the menus show what is used instead; a notice is
 // never clipped and never moves the picture, clears itself once it stops being true, can be
-// dismissed, and hostile text is described rather than echoed.
+// dismissed, and hostile text is described rather than echoed. The video recorder's status
+// reaches the page through it too.
 
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -104,6 +105,25 @@ describe('notices at 1280 × 800', () => {
     expect(said).toEqual([
       "The link's view value was ignored: it must be one of shaded, normal, mask, uv, depth, shadow; using shaded.",
     ]);
+    await app.page.close();
+  });
+
+  it("show the video recorder's progress and outcome in the notice area, one notice", async () => {
+    const app = await session.open('animate=0&size=64x64&spinSpeed=360', { width: 1280, height: 800 });
+    const client = await app.page.createCDPSession();
+    await client.send('Page.setDownloadBehavior', { behavior: 'deny' });
+    await app.page.click('#video-size', { count: 3 });
+    await app.page.keyboard.type('96x96');
+    await app.page.select('#video-fps', '12');
+    await app.page.click('#save-video');
+    await app.page.waitForFunction(
+      () => /^Saved .*12 frames/.test(document.querySelector('#notices li span')?.textContent ?? ''),
+      {
+        timeout: 120_000,
+      },
+    );
+    expect(await notices(app.page)).toHaveLength(1);
+    expect(await app.page.$eval('#video-status', (s) => (s as HTMLElement).hidden)).toBe(true);
     await app.page.close();
   });
 
