@@ -82,8 +82,10 @@ export class TorusApp {
   /** Acquires the GPU, builds every resource and draws the first frame. */
   async start(): Promise<void> {
     this.gpu = await this.createScene();
-    this.state = this.validate(this.state, this.state);
-    this.announce(this.state);
+    const asked = this.state;
+    this.state = this.validate(asked, asked);
+    // The listeners (the menus) saw the asked-for state; tell them what replaced it.
+    if (this.state !== asked) this.announce(this.state);
     const sized = new Promise<void>((resolve) => {
       this.sizer = new CanvasSizer(this.canvas, this.maxCanvasSide(), () => {
         resolve();
