@@ -8,8 +8,10 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { orbitPose } from '../../src/scene/orbit';
 import { length, sub, type Vec3 } from '../../src/math/vec3';
 import { appState, afterTwoFrames, BrowserSession, type AppPage } from './support/browser-session';
+import { waitInPage } from './support/waits';
 import { saveScreenshot } from './support/golden';
 import { readCanvas } from './support/images';
+import { DESKTOP, phone } from './support/layout';
 
 let session: BrowserSession;
 beforeAll(async () => {
@@ -74,7 +76,7 @@ async function coverage(page: Page, name: string): Promise<number> {
 describe('camera with the mouse, 1280 × 800', () => {
   let app: AppPage;
   beforeAll(async () => {
-    app = await session.open('animate=0&aa=0', { width: 1280, height: 800 });
+    app = await session.open('animate=0&aa=0', DESKTOP);
   });
 
   it('orbits when the torus is dragged', async () => {
@@ -93,17 +95,28 @@ describe('camera with the mouse, 1280 × 800', () => {
     expect(Buffer.compare(Buffer.from(picture.data), Buffer.from(moved.data))).not.toBe(0);
   });
 
-  it('zooms with the wheel', async () => {
+  it('zooms with the wheel, by e^(0.0015 · deltaY)', async () => {
+    // The page sees the wheel's deltaY in CSS pixels, which an emulated pixel ratio scales.
+    await app.page.evaluate(() => {
+      const seen: number[] = [];
+      (window as unknown as { wheelDeltas: number[] }).wheelDeltas = seen;
+      document.querySelector('#view')!.addEventListener('wheel', (event) => seen.push((event as WheelEvent).deltaY));
+    });
+    const deltas = () =>
+      app.page.evaluate(() => (window as unknown as { wheelDeltas: number[] }).wheelDeltas.splice(0));
     const before = orbitPose(await eyeOf(app.page), [0, 0, 0]).distance;
     const { x, y } = await canvasCentre(app.page);
     await app.page.mouse.move(x, y);
-    await app.page.mouse.wheel({ deltaY: 200 });
+    await app.page.mouse.wheel({ deltaY: 100 });
     await afterTwoFrames(app.page);
     const out = orbitPose(await eyeOf(app.page), [0, 0, 0]).distance;
-    expect(out / before).toBeCloseTo(Math.exp(200 * 0.0015), 2);
-    await app.page.mouse.wheel({ deltaY: -400 });
+    const [first] = await deltas();
+    expect(first).toBeGreaterThan(0);
+    expect(out / before).toBeCloseTo(Math.exp(first! * 0.0015), 6);
+    await app.page.mouse.wheel({ deltaY: -200 });
     await afterTwoFrames(app.page);
-    expect(orbitPose(await eyeOf(app.page), [0, 0, 0]).distance / out).toBeCloseTo(Math.exp(-400 * 0.0015), 2);
+    const [second] = await deltas();
+    expect(orbitPose(await eyeOf(app.page), [0, 0, 0]).distance / out).toBeCloseTo(Math.exp(second! * 0.0015), 6);
   });
 
   it('pans with a right-drag and a Shift-drag, eye and target together', async () => {
@@ -145,7 +158,12 @@ describe('camera with the mouse, 1280 × 800', () => {
     const { x, y } = await canvasCentre(app.page);
     await app.page.mouse.click(x, y, { count: 2 });
     await afterTwoFrames(app.page);
-    await app.page.waitForFunction(() => !new URLSearchParams(location.search).has('eye'), { timeout: 5000 });
+    await waitInPage(
+      app.page,
+      'the address to lose its eye',
+      () => !new URLSearchParams(location.search).has('eye'),
+      [],
+    );
     const fitted = orbitPose(await eyeOf(app.page), [0, 0, 0]);
     expect(fitted.azimuth).toBeCloseTo(0, 6);
     expect(fitted.elevation).toBeCloseTo((Math.atan2(0.55, 1) * 180) / Math.PI, 6);
@@ -155,7 +173,12 @@ describe('camera with the mouse, 1280 × 800', () => {
     await app.page.click('#camera-glide');
     await flick(app.page);
     const released = (await appState(app.page)).eye;
-    await app.page.waitForFunction((eye) => window.torusApp.state().eye !== eye, { timeout: 10_000 }, released);
+    await waitInPage(
+      app.page,
+      'the glide to move the camera after the release',
+      (eye) => window.torusApp.state().eye !== eye,
+      [released],
+    );
     const { x, y } = await canvasCentre(app.page);
     await app.page.mouse.move(x, y);
     await app.page.mouse.down();
@@ -190,7 +213,7 @@ describe('camera by touch, 390 × 844', () => {
   let app: AppPage;
   let client: CDPSession;
   beforeAll(async () => {
-    app = await session.open('animate=0&aa=0', { width: 390, height: 844 });
+    app = await session.open('animate=0&aa=0', phone());
     client = await app.page.createCDPSession();
   });
 

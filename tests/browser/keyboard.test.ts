@@ -8,6 +8,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { orbitPose } from '../../src/scene/orbit';
 import { length, sub, type Vec3 } from '../../src/math/vec3';
 import { appState, afterTwoFrames, BrowserSession, type AppPage } from './support/browser-session';
+import { DESKTOP, phone } from './support/layout';
 
 let session: BrowserSession;
 beforeAll(async () => {
@@ -25,7 +26,7 @@ for (const [layout, width, height] of [
   describe(`keys on the ${layout} layout (${width} × ${height})`, () => {
     let app: AppPage;
     beforeAll(async () => {
-      app = await session.open('animate=0&aa=0', { width, height });
+      app = await session.open('animate=0&aa=0', layout === 'phone' ? phone() : DESKTOP);
     });
 
     it('lists them in the page', async () => {

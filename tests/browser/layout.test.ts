@@ -7,7 +7,18 @@
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { appState, BrowserSession, type AppPage } from './support/browser-session';
-import { boxOf, controlBoxes, intersects, reachable, screenshotPage, torusBox } from './support/layout';
+import { waitInPage } from './support/waits';
+import {
+  DESKTOP,
+  boxOf,
+  controlBoxes,
+  intersects,
+  phone,
+  phoneViewport,
+  reachable,
+  screenshotPage,
+  torusBox,
+} from './support/layout';
 
 let session: BrowserSession;
 beforeAll(async () => {
@@ -19,19 +30,6 @@ afterAll(async () => session?.close());
 
 const SEED_CONTROLS = ['#pattern', '#texture', '#pause'];
 
-const phone = (landscape = false) => ({
-  width: landscape ? 844 : 390,
-  height: landscape ? 390 : 844,
-  beforeNavigation: (page: Page) =>
-    page.setViewport({
-      width: landscape ? 844 : 390,
-      height: landscape ? 390 : 844,
-      isMobile: true,
-      hasTouch: true,
-      isLandscape: landscape,
-    }),
-});
-
 async function tapOn(page: Page, selector: string): Promise<void> {
   const box = await boxOf(page, selector);
   await page.touchscreen.tap(box.x + box.width / 2, box.y + box.height / 2);
@@ -40,7 +38,7 @@ async function tapOn(page: Page, selector: string): Promise<void> {
 describe('desktop, 1280 × 800', () => {
   let app: AppPage;
   beforeAll(async () => {
-    app = await session.open('animate=0', { width: 1280, height: 800 });
+    app = await session.open('animate=0&aa=0', DESKTOP);
   });
 
   it('fills the page with the picture beside the panel, the toolbar in one row', async () => {
@@ -66,16 +64,22 @@ describe('desktop, 1280 × 800', () => {
     const before = await controlBoxes(app.page);
     await app.page.click('#setting-stats');
     await app.page.click('#pause');
-    await app.page.waitForFunction(() => /fps/.test(document.querySelector('#frame-stats')?.textContent ?? ''), {
-      timeout: 60_000,
-    });
+    await waitInPage(
+      app.page,
+      'the readout to show a rate',
+      () => /fps/.test(document.querySelector('#frame-stats')?.textContent ?? ''),
+      [],
+    );
     await app.page.click('#pause');
     await app.page.evaluate(() => window.torusApp.set({ fov: 'wide' }));
     await app.page.select('#export-size', '1920x1080');
     await app.page.click('#save-png');
-    await app.page.waitForFunction(() => !(document.querySelector('#export-progress') as HTMLElement).hidden, {
-      timeout: 60_000,
-    });
+    await waitInPage(
+      app.page,
+      'the export progress bar to show',
+      () => !(document.querySelector('#export-progress') as HTMLElement).hidden,
+      [],
+    );
     // Clicking Save PNG scrolled the panel to it; scrolled back, every box must be where it was.
     await app.page.$eval('#panel', (panel) => panel.scrollTo(0, 0));
     const during = await controlBoxes(app.page);
@@ -85,11 +89,11 @@ describe('desktop, 1280 × 800', () => {
       if (id.startsWith('BUTTON-')) continue; // a notice's own Dismiss buttons
       expect(during[id], id).toEqual(box);
     }
-    await app.page.waitForFunction(
+    await waitInPage(
+      app.page,
+      'the notice that the export was saved',
       () => /Saved torus-1920x1080/.test(document.querySelector('#notices')!.textContent),
-      {
-        timeout: 120_000,
-      },
+      [],
     );
     await app.page.click('#setting-stats');
   });
@@ -97,9 +101,12 @@ describe('desktop, 1280 × 800', () => {
   it('folds the panel away for the picture to fill the width, and brings it back', async () => {
     await app.page.click('#settings-toggle');
     expect(await app.page.$eval('#settings-toggle', (b) => b.getAttribute('aria-expanded'))).toBe('false');
-    await app.page.waitForFunction(() => document.querySelector('#view')!.getBoundingClientRect().width === 1280, {
-      timeout: 10_000,
-    });
+    await waitInPage(
+      app.page,
+      'the picture to fill the width',
+      () => document.querySelector('#view')!.getBoundingClientRect().width === 1280,
+      [],
+    );
     await screenshotPage(app.page, 'layout-desktop-folded');
     await app.page.click('#settings-toggle');
     expect(await app.page.$eval('#panel', (p) => (p as HTMLElement).hidden)).toBe(false);
@@ -110,7 +117,7 @@ describe('desktop, 1280 × 800', () => {
 describe('phone, 390 × 844, touch', () => {
   let app: AppPage;
   beforeAll(async () => {
-    app = await session.open('animate=0', phone());
+    app = await session.open('animate=0&aa=0', phone());
   });
 
   it('puts the picture first: from the top 160 px, the full width, more than half the height', async () => {
@@ -128,12 +135,19 @@ describe('phone, 390 × 844, touch', () => {
 
   it('opens the settings under the picture, and a setting changes with the torus in view', async () => {
     await tapOn(app.page, '#settings-toggle');
-    await app.page.waitForFunction(() => !(document.querySelector('#panel') as HTMLElement).hidden, { timeout: 5000 });
-    await app.page.waitForFunction(
+    await waitInPage(
+      app.page,
+      'the settings panel to open',
+      () => !(document.querySelector('#panel') as HTMLElement).hidden,
+      [],
+    );
+    await waitInPage(
+      app.page,
+      'the picture to end above the panel',
       () =>
         document.querySelector('#view')!.getBoundingClientRect().bottom <=
         document.querySelector('#panel')!.getBoundingClientRect().top,
-      { timeout: 10_000 },
+      [],
     );
     const [canvas, panel] = [await boxOf(app.page, '#view'), await boxOf(app.page, '#panel')];
     const torus = await torusBox(app.page);
@@ -173,19 +187,25 @@ describe('phone, 390 × 844, touch', () => {
   });
 
   it('follows an orientation change, keeping the seed controls and Pause in view', async () => {
-    await app.page.setViewport({ width: 844, height: 390, isMobile: true, hasTouch: true, isLandscape: true });
-    await app.page.waitForFunction(() => (document.querySelector('#view') as HTMLCanvasElement).width > 500, {
-      timeout: 10_000,
-    });
+    await phoneViewport(app.page, true);
+    await waitInPage(
+      app.page,
+      'the picture to turn landscape',
+      () => document.querySelector('#view')!.getBoundingClientRect().width > 500,
+      [],
+    );
     await screenshotPage(app.page, 'layout-phone-landscape');
     const [canvas, stage] = [await boxOf(app.page, '#view'), await boxOf(app.page, '#stage')];
     expect(canvas).toEqual(stage);
     expect(await app.page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(844);
     for (const selector of SEED_CONTROLS) expect(await reachable(app.page, selector), selector).toBe(true);
-    await app.page.setViewport({ width: 390, height: 844, isMobile: true, hasTouch: true });
-    await app.page.waitForFunction(() => document.querySelector('#view')!.getBoundingClientRect().width === 390, {
-      timeout: 10_000,
-    });
+    await phoneViewport(app.page);
+    await waitInPage(
+      app.page,
+      'the picture to turn back',
+      () => document.querySelector('#view')!.getBoundingClientRect().width === 390,
+      [],
+    );
     expect(app.problems).toEqual([]);
   });
 
@@ -193,9 +213,12 @@ describe('phone, 390 × 844, touch', () => {
     const client = await app.page.createCDPSession();
     await client.send('Emulation.setSafeAreaInsetsOverride', { insets: { top: 47, bottom: 34, left: 0, right: 0 } });
     await app.page.evaluate(() => window.torusApp.set({ stats: '1' }));
-    await app.page.waitForFunction(() => document.querySelector('#pattern')!.getBoundingClientRect().top >= 47, {
-      timeout: 10_000,
-    });
+    await waitInPage(
+      app.page,
+      'the toolbar to keep clear of the top inset',
+      () => document.querySelector('#pattern')!.getBoundingClientRect().top >= 47,
+      [],
+    );
     const stats = await boxOf(app.page, '#frame-stats');
     const panelPadding = await app.page.$eval('#panel', (p) => parseFloat(getComputedStyle(p).paddingBottom));
     expect(stats.y + stats.height).toBeLessThanOrEqual(844 - 34);
@@ -207,7 +230,7 @@ describe('phone, 390 × 844, touch', () => {
 
 describe('a fixed canvas size', () => {
   it('centres the canvas in the stage, and nothing overlaps it, notices and readout included', async () => {
-    const app = await session.open('size=300x300&animate=0&stats=1&fov=wide&pattern=plaid&R=x', {
+    const app = await session.open('size=240x240&animate=0&aa=0&stats=1&fov=wide&pattern=plaid&R=x', {
       width: 1280,
       height: 800,
     });
@@ -231,16 +254,18 @@ describe('a fixed canvas size', () => {
     await app.page.close();
   });
 
-  for (const [width, height] of [
-    [1920, 1080],
-    [320, 568],
-  ] as const) {
-    it(`keeps the Pattern menu, Texture and Pause in view at ${width} × ${height}`, async () => {
-      const app = await session.open('size=64x64&animate=0', { width, height });
-      for (const selector of SEED_CONTROLS) expect(await reachable(app.page, selector), selector).toBe(true);
-      await app.page.close();
-    });
-  }
+  it('keeps the Pattern menu, Texture and Pause in view at 1920 × 1080 and 320 × 568', async () => {
+    const app = await session.open('size=64x64&animate=0', { width: 1920, height: 1080 });
+    for (const [width, height] of [
+      [1920, 1080],
+      [320, 568],
+    ] as const) {
+      await app.page.setViewport({ width, height });
+      for (const selector of SEED_CONTROLS)
+        expect(await reachable(app.page, selector), `${selector} at ${width}`).toBe(true);
+    }
+    await app.page.close();
+  });
 });
 
 describe('while loading', () => {

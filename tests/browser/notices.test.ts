@@ -6,8 +6,9 @@
 
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { appState, BrowserSession } from './support/browser-session';
-import { boxOf, screenshotPage } from './support/layout';
+import { appState, BrowserSession, type AppPage } from './support/browser-session';
+import { waitInPage } from './support/waits';
+import { DESKTOP, boxOf, phone, screenshotPage } from './support/layout';
 
 let session: BrowserSession;
 beforeAll(async () => {
@@ -36,13 +37,20 @@ const clipped = (page: Page) =>
       .map((li) => li.textContent),
   );
 
-for (const [layout, width, height] of [
-  ['desktop', 1280, 800],
-  ['phone', 390, 844],
-] as const) {
+for (const layout of ['desktop', 'phone'] as const) {
   describe(`notices on the ${layout} layout`, () => {
+    let app: AppPage;
+    beforeAll(async () => {
+      app = await session.open('pattern=plaid&animate=0&aa=0', layout === 'phone' ? phone() : DESKTOP);
+    });
+    afterAll(async () => app?.page.close());
+    /** Opens the page at `query` again in the same tab. */
+    const reopen = async (query: string) => {
+      await app.page.goto(session.url(query), { waitUntil: 'load' });
+      await app.page.evaluate(() => window.torusApp.ready);
+    };
+
     it('name an unknown pattern once, in words, and the menu shows the pattern in use', async () => {
-      const app = await session.open('pattern=plaid&animate=0&aa=0', { width, height });
       expect(await selected(app.page)).toBe('Checkered');
       expect((await appState(app.page)).pattern).toBe('checkered');
       const said = await notices(app.page);
@@ -55,13 +63,17 @@ for (const [layout, width, height] of [
       // Choosing a pattern makes the notice untrue: it goes.
       await app.page.focus('#pattern');
       await app.page.keyboard.press('ArrowDown');
-      await app.page.waitForFunction(() => document.querySelectorAll('#notices li').length === 0, { timeout: 10_000 });
+      await waitInPage(
+        app.page,
+        'the pattern notice to clear itself',
+        () => document.querySelectorAll('#notices li').length === 0,
+        [],
+      );
       expect(app.problems).toEqual([]);
-      await app.page.close();
     });
 
     it("say that a link cannot carry someone's own image, and can be dismissed", async () => {
-      const app = await session.open('pattern=image-1&animate=0&aa=0', { width, height });
+      await reopen('pattern=image-1&animate=0&aa=0');
       expect(await selected(app.page)).toBe('Checkered');
       const [text] = await notices(app.page);
       expect(text).toMatch(/"image-1" was ignored: it is an image someone added on their own device/);
@@ -73,14 +85,12 @@ for (const [layout, width, height] of [
         await app.page.touchscreen.tap(dismiss.x + dismiss.width / 2, dismiss.y + dismiss.height / 2);
       else await app.page.click('#notices .dismiss');
       expect(await notices(app.page)).toEqual([]);
-      await app.page.close();
     });
 
     it('name each ignored value of a link once, and never move the picture', async () => {
-      const app = await session.open('animate=0&aa=0', { width, height });
+      await reopen('animate=0&aa=0');
       const canvas = await boxOf(app.page, '#view');
-      await app.page.goto(session.url('animate=0&aa=0&fov=wide&R=-2&view=xray&FOO=1&bar=2&pattern=plaid&light=1'));
-      await app.page.evaluate(() => window.torusApp.ready);
+      await reopen('animate=0&aa=0&fov=wide&R=-2&view=xray&FOO=1&bar=2&pattern=plaid&light=1');
       expect(await boxOf(app.page, '#view')).toEqual(canvas);
       const said = await notices(app.page);
       for (const name of ['fov "wide"', 'R "-2"', 'view "xray"', 'pattern "plaid"', 'light "1"']) {
@@ -93,7 +103,7 @@ for (const [layout, width, height] of [
       expect(said).toHaveLength(6);
       expect(await clipped(app.page)).toEqual([]);
       await screenshotPage(app.page, `notices-many-${layout}`);
-      await app.page.close();
+      expect(app.problems).toEqual([]);
     });
   });
 }
@@ -116,11 +126,11 @@ describe('notices at 1280 × 800', () => {
     await app.page.keyboard.type('96x96');
     await app.page.select('#video-fps', '12');
     await app.page.click('#save-video');
-    await app.page.waitForFunction(
+    await waitInPage(
+      app.page,
+      "the video's outcome in the notices",
       () => /^Saved .*12 frames/.test(document.querySelector('#notices li span')?.textContent ?? ''),
-      {
-        timeout: 120_000,
-      },
+      [],
     );
     expect(await notices(app.page)).toHaveLength(1);
     expect(await app.page.$eval('#video-status', (s) => (s as HTMLElement).hidden)).toBe(true);
@@ -130,12 +140,20 @@ describe('notices at 1280 × 800', () => {
   it('clear Link copied once the picture no longer matches the link', async () => {
     const app = await session.open('animate=0&size=64x64', { width: 1280, height: 800 });
     await app.page.click('#copy-link');
-    await app.page.waitForFunction(() => /link/i.test(document.querySelector('#notices')?.textContent ?? ''), {
-      timeout: 10_000,
-    });
+    await waitInPage(
+      app.page,
+      'the notice about the link',
+      () => /link/i.test(document.querySelector('#notices')?.textContent ?? ''),
+      [],
+    );
     expect((await notices(app.page)).join(' ')).not.toMatch(/own image/);
     await app.page.click('#texture');
-    await app.page.waitForFunction(() => document.querySelectorAll('#notices li').length === 0, { timeout: 10_000 });
+    await waitInPage(
+      app.page,
+      'the link notice to clear itself',
+      () => document.querySelectorAll('#notices li').length === 0,
+      [],
+    );
     expect(app.problems).toEqual([]);
     await app.page.close();
   });

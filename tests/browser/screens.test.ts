@@ -7,6 +7,7 @@ import { createRequire } from 'node:module';
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession } from './support/browser-session';
+import { waitInPage } from './support/waits';
 
 const axePath = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 
@@ -117,9 +118,12 @@ describe('accessibility (axe-core)', () => {
       height: 800,
       beforeNavigation: (page) => page.setBypassCSP(true),
     });
-    await app.page.waitForFunction(() => /fps/.test(document.querySelector('#frame-stats')?.textContent ?? ''), {
-      timeout: 60_000,
-    });
+    await waitInPage(
+      app.page,
+      'the readout to show a rate',
+      () => /fps/.test(document.querySelector('#frame-stats')?.textContent ?? ''),
+      [],
+    );
     expect(await axeViolations(app.page)).toEqual([]);
     await app.page.close();
   });

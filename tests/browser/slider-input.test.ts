@@ -7,13 +7,15 @@
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { appState, BrowserSession, type AppPage } from './support/browser-session';
+import { DESKTOP, phone as phonePage } from './support/layout';
+import { waitInPage } from './support/waits';
 
 let session: BrowserSession;
 let app: AppPage;
 
 beforeAll(async () => {
   session = await BrowserSession.start();
-  app = await session.open('', { width: 1280, height: 800 });
+  app = await session.open('', DESKTOP);
 });
 afterAll(async () => session?.close());
 
@@ -40,10 +42,11 @@ describe('the Tilt slider while animating', () => {
     const state = await appState(app.page);
     expect(Number(state.tiltSpeed)).toBe(values[2]);
     expect(values[2]).toBeGreaterThan(100);
-    await app.page.waitForFunction(
+    await waitInPage(
+      app.page,
+      'the slider output to follow the state',
       (v) => window.torusApp.state().tiltSpeed === String(v),
-      { timeout: 30_000 },
-      values[2],
+      [values[2]],
     );
     expect(await app.page.$eval(`${TILT} + output`, (o) => o.textContent)).toBe(`${values[2]}°/s`);
   });
@@ -81,16 +84,15 @@ describe('the Tilt slider while animating', () => {
 
 describe('the Tilt slider by touch on a phone, while animating', () => {
   it('keeps the last of three quick taps', async () => {
-    const phone = await session.open('', {
-      width: 390,
-      height: 844,
-      beforeNavigation: (page) => page.setViewport({ width: 390, height: 844, isMobile: true, hasTouch: true }),
-    });
+    const phone = await session.open('', phonePage());
     const toggle = (await (await phone.page.$('#settings-toggle'))!.boundingBox())!;
     await phone.page.touchscreen.tap(toggle.x + toggle.width / 2, toggle.y + toggle.height / 2);
-    await phone.page.waitForFunction(() => !(document.querySelector('#panel') as HTMLElement).hidden, {
-      timeout: 5000,
-    });
+    await waitInPage(
+      phone.page,
+      'the settings panel to open',
+      () => !(document.querySelector('#panel') as HTMLElement).hidden,
+      [],
+    );
     await phone.page.$eval(TILT, (el) => el.scrollIntoView({ block: 'center' }));
     const values: number[] = [];
     for (const target of [-60, -84, -108]) {

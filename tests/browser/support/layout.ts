@@ -1,10 +1,38 @@
-// Page-layout helpers for the browser tests: element boxes, what covers a point, where the torus
-// is on screen (from the mask view), and screenshots of the whole page for tests/output.
+// Page-layout helpers for the browser tests: the desktop and phone viewports, element boxes, what
+// covers a point, where the torus is on screen (from the mask view), and screenshots of the whole
+// page for tests/output. Layouts are tested at their CSS sizes with a device pixel ratio of 1/4:
+// the layout is the same, and the drawing buffer has a sixteenth of the pixels to draw.
 
 import { PNG } from 'pngjs';
 import type { Page } from 'puppeteer-core';
+import type { OpenOptions } from './browser-session';
 import { saveScreenshot } from './golden';
 import { readCanvas } from './images';
+
+/** The device pixel ratio of the layout tests: a 1280 × 800 page draws a 236 × 188 picture. */
+export const LAYOUT_DPR = 0.25;
+
+export const DESKTOP: OpenOptions = { width: 1280, height: 800, deviceScaleFactor: LAYOUT_DPR };
+
+/** A 390 × 844 phone (or 844 × 390 turned), touch and a mobile viewport. */
+export function phone(landscape = false): OpenOptions {
+  const [width, height] = landscape ? [844, 390] : [390, 844];
+  return {
+    width,
+    height,
+    beforeNavigation: (page) => phoneViewport(page, landscape),
+  };
+}
+
+export const phoneViewport = (page: Page, landscape = false): Promise<void> =>
+  page.setViewport({
+    width: landscape ? 844 : 390,
+    height: landscape ? 390 : 844,
+    deviceScaleFactor: LAYOUT_DPR,
+    isMobile: true,
+    hasTouch: true,
+    isLandscape: landscape,
+  });
 
 export interface Box {
   readonly x: number;
@@ -73,8 +101,10 @@ export async function torusBox(page: Page): Promise<Box> {
   };
 }
 
-/** A screenshot of the whole page into tests/output/screenshots/<name>.png. */
+/** A screenshot of the whole page into tests/output/screenshots/<name>.png, at 1 CSS pixel a pixel. */
 export async function screenshotPage(page: Page, name: string): Promise<void> {
-  const png = PNG.sync.read(Buffer.from(await page.screenshot()));
+  const [width, height, dpr] = await page.evaluate(() => [innerWidth, innerHeight, devicePixelRatio]);
+  const clip = { x: 0, y: 0, width: width!, height: height!, scale: 1 / dpr! };
+  const png = PNG.sync.read(Buffer.from(await page.screenshot({ clip })));
   saveScreenshot(name, { width: png.width, height: png.height, data: new Uint8Array(png.data) });
 }
