@@ -6,16 +6,22 @@ import { TorusApp } from './app/torus-app';
 import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
 import { parseQuery } from './scene/params';
-import { DEFAULT_STATE } from './scene/state';
+import { BUILT_IN_PATTERNS, DEFAULT_STATE } from './scene/state';
+import { bindGlideSwitch, CameraMover } from './ui/camera-mover';
 import { bindControls } from './ui/controls';
 import { bindExport, fillExportSizes } from './ui/export-controls';
 import { showFatalError } from './ui/fatal-error';
+import { FocusOrigin } from './ui/focus-origin';
 import { FrameStats } from './ui/frame-stats';
 import { bindImageInput } from './ui/image-input';
+import { pageShortcuts } from './ui/key-map';
 import { Notices } from './ui/notices';
 import { bindOrbitControls } from './ui/orbit-controls';
+import { bindPanelToggle, bindStageClearance } from './ui/page-layout';
+import { Readout } from './ui/readout';
 import { buildSettingsPanel } from './ui/settings-panel';
 import { bindShortcuts, listShortcuts } from './ui/shortcuts';
+import { StateNotices, type WarningSource } from './ui/state-notices';
 import { bindCopyLink, bindUrlSync } from './ui/url-sync';
 import { bindVideoControls } from './ui/video-controls';
 
@@ -26,23 +32,37 @@ function element<T extends HTMLElement>(selector: string): T {
 }
 
 const canvas = element<HTMLCanvasElement>('#view');
+bindStageClearance(element<HTMLElement>('#stage'), element<HTMLElement>('.viewport'), canvas);
 const loading = element<HTMLElement>('#loading');
 const fatalPanel = element<HTMLElement>('#fatal');
 const notices = new Notices(element<HTMLElement>('#notices'));
-const report = (error: unknown): void => notices.show(error instanceof Error ? error.message : String(error));
+const report = (error: unknown): void => void notices.show(error instanceof Error ? error.message : String(error));
 
 // Reduced motion starts paused; under automation (tests, benchmarks) the frame-time display
 // starts off, so that it costs nothing unless asked for with stats=1.
 const prefersStill = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 const defaults = { ...DEFAULT_STATE, animate: !prefersStill, stats: !navigator.webdriver };
 const parsed = parseQuery(window.location.search, defaults);
-for (const warning of parsed.warnings) console.warn(warning);
+for (const warning of parsed.warnings) console.warn(warning.message);
 
-const app = new TorusApp(canvas, (message) => notices.show(message), parsed.state);
+let stateNotices: StateNotices | null = null;
+const app = new TorusApp(
+  canvas,
+  (message, about) => (about && stateNotices ? stateNotices.about(message, about) : report(message)),
+  parsed.state,
+);
+stateNotices = new StateNotices(notices, app);
+let source: WarningSource = 'link';
+for (const warning of parsed.warnings) stateNotices.warn(warning, source);
+app.onWarning = (warning) => stateNotices.warn(warning, source);
+
+const exportSize = element<HTMLSelectElement>('#export-size');
+fillExportSizes(exportSize, app.maxImageSize);
 const ready = app.start().then(
   () => {
+    source = 'change';
     loading.hidden = true;
-    fillExportSizes(element<HTMLSelectElement>('#export-size'), app.maxImageSize);
+    fillExportSizes(exportSize, app.maxImageSize);
   },
   (error: unknown) => {
     loading.hidden = true;
@@ -60,8 +80,11 @@ app.onFatal = (message) => {
   showFatalError(fatalPanel, canvas, message);
 };
 
-const frameStats = new FrameStats(element<HTMLElement>('#frame-stats'));
-app.onFrame = (milliseconds, gpu) => frameStats.record(milliseconds, gpu);
+const frameStats = new FrameStats(new Readout(element<HTMLElement>('#frame-stats')));
+app.onFrame = (milliseconds, gpu, scale) => {
+  frameStats.note({ scale: `${Math.round(scale * 100)} %` });
+  frameStats.record(milliseconds, gpu);
+};
 frameStats.show(parsed.state.stats);
 app.subscribe((state) => frameStats.show(state.stats));
 
@@ -75,28 +98,36 @@ bindControls(
   },
   report,
 );
+bindPanelToggle(element<HTMLButtonElement>('#settings-toggle'), element<HTMLElement>('#panel'));
 buildSettingsPanel(element<HTMLElement>('#settings-body'), app, report);
-listShortcuts(element<HTMLElement>('#shortcuts'));
-bindShortcuts(app, report);
-bindOrbitControls(canvas, app, report);
+
+const mover = new CameraMover(canvas, app, report);
+bindGlideSwitch(element<HTMLInputElement>('#camera-glide'), element<HTMLElement>('#camera-glide-note'), mover);
+bindOrbitControls(canvas, mover, app, report);
+const shortcuts = pageShortcuts(app, mover);
+bindShortcuts(shortcuts, canvas, new FocusOrigin(document), report);
+listShortcuts(element<HTMLElement>('#keys'), shortcuts);
 
 const imageFile = element<HTMLInputElement>('#image-file');
 element<HTMLButtonElement>('#add-image').addEventListener('click', () => imageFile.click());
 bindImageInput(imageFile, document.body, app, report);
 
-const status = element<HTMLElement>('#status');
 bindUrlSync(app);
-bindCopyLink(element<HTMLButtonElement>('#copy-link'), element<HTMLInputElement>('#link-field'), status, app);
+const builtIn: readonly string[] = BUILT_IN_PATTERNS;
+bindCopyLink(element<HTMLButtonElement>('#copy-link'), element<HTMLInputElement>('#link-field'), notices, {
+  urlQuery: () => app.urlQuery(),
+  subscribe: (listener) => app.subscribe(listener),
+  showsOwnImage: () => !builtIn.includes(app.getState().pattern),
+});
 bindExport(
   canvas,
   {
-    size: element<HTMLSelectElement>('#export-size'),
+    size: exportSize,
     save: element<HTMLButtonElement>('#save-png'),
     progress: element<HTMLProgressElement>('#export-progress'),
-    status,
   },
   app,
-  report,
+  notices,
 );
 bindVideoControls(
   {
@@ -111,4 +142,8 @@ bindVideoControls(
     status: element<HTMLElement>('#video-status'),
   },
   app,
+);
+// The recorder keeps its own status line; the page shows it in the notice area.
+notices.mirror(element<HTMLElement>('#video-status'), 'video', (text) =>
+  /^(Preparing|Recording)/.test(text) ? 'progress' : /^(Saved|Video cancelled)/.test(text) ? 'news' : 'error',
 );

@@ -62,7 +62,10 @@ describe('parseQuery', () => {
   it('takes the first of repeated names, and names are case-sensitive', () => {
     const { state, warnings } = parseQuery('fov=30&fov=60&FOV=90');
     expect(state.fov).toBe(30);
-    expect(warnings).toEqual(['Unknown parameter "FOV" ignored.']);
+    expect(warnings.map((w) => w.message)).toEqual([
+      'Ignored "FOV": it is no parameter of this page (names are case-sensitive).',
+    ]);
+    expect(warnings[0]).toMatchObject({ name: 'FOV', value: null, using: null });
   });
 
   const bad: [string, keyof SceneState][] = [
@@ -145,7 +148,7 @@ describe('applyParams (torusApp.set)', () => {
 
   it('formats every parameter as a string', () => {
     const formatted = formatState({ ...DEFAULT_STATE, eye: [0, 1, 2], size: { width: 64, height: 32 } });
-    expect(formatted).toMatchObject({ R: '1', eye: '0,1,2', size: '64x32', texture: '1', light: '50,40' });
+    expect(formatted).toMatchObject({ R: '1', eye: '0,1,2', size: '64x32', texture: '1', light: '30,10' });
     for (const value of Object.values(formatted)) expect(typeof value).toBe('string');
   });
 });
