@@ -82,6 +82,7 @@ export class TorusApp {
   /** Acquires the GPU, builds every resource and draws the first frame. */
   async start(): Promise<void> {
     this.gpu = await this.createScene();
+    performance.mark('torus:gpu-session');
     const asked = this.state;
     this.state = this.validate(asked, asked);
     // The listeners (the menus) saw the asked-for state; tell them what replaced it.
@@ -95,10 +96,13 @@ export class TorusApp {
     });
     this.sizer?.apply(this.state.size);
     await Promise.race([sized, new Promise((resolve) => setTimeout(resolve, 500))]);
+    performance.mark('torus:canvas-sized');
     await this.showPattern(this.state.pattern);
+    performance.mark('torus:pattern');
     if (this.state.animate) this.clock.start();
     // The session was made with this state's pipelines; frame() waits for any the sizing changed.
     await this.frame();
+    performance.mark('torus:first-frame');
     if (this.state.animate) this.requestRender();
     this.prepareLoopPipelines();
   }

@@ -82,6 +82,7 @@ export class GpuSession {
     onLost: (info: GPUDeviceLostInfo) => void,
   ): Promise<GpuSession> {
     const context = await requestGpu();
+    performance.mark('torus:gpu-device');
     const { device } = context;
     device.addEventListener('uncapturederror', (event) => console.error(`WebGPU error: ${event.error.message}`));
     let session: GpuSession | null = null;
