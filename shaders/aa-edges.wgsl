@@ -1,6 +1,6 @@
 // Edge pass of the anti-aliasing, a compute pass over the traced box in 2×2 blocks (the quads a
 // rasteriser shades together): lists each block near an edge, so that only those are traced
-// again with 16 rays per pixel. A block is near an edge when the 4×4 window around it (every
+// again with 8 rays per pixel. A block is near an edge when the 4×4 window around it (every
 // neighbour of its four pixels) holds both hits and misses (a silhouette) or hit distances more
 // than 5 % apart (a tube in front of another part of the torus). Distances come from the primary
 // and refine passes (-1 a miss). Straight-line code: sixteen loads and a running min and max.

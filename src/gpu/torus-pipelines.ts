@@ -1,7 +1,7 @@
 // The torus picture's pipelines, one set per shader variant, built once when a state first needs
 // them: primary (the march, one ray per pixel; with anti-aliasing it also writes each pixel's
 // distance), refine (the full search for the pixels the march left undecided) and, with
-// anti-aliasing, supersample (the listed edge blocks, 16 rays per pixel). The shaded view renders
+// anti-aliasing, supersample (the listed edge blocks, 8 rays per pixel). The shaded view renders
 // through the sRGB view of its target, the debug views through the plain one.
 
 import { overrideConstants, variantKey, type ShaderVariant } from '../scene/shader-variant';

@@ -13,7 +13,7 @@ export interface ShaderVariant {
   readonly nearestTexels: boolean;
   readonly specular: boolean;
   readonly shadows: boolean;
-  /** Edge pixels traced again with 16 rays (shaded and mask views only). */
+  /** Edge pixels traced again with 8 rays (shaded and mask views only). */
   readonly aa: boolean;
   /** Thin tube: evaluate F in its factored form (see shaders/torus-quartic.wgsl). */
   readonly factoredField: boolean;
