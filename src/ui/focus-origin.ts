@@ -4,23 +4,29 @@
 // :focus-visible turns on at the first key press, so it cannot tell the two apart then.)
 
 export class FocusOrigin {
-  /** Between a pointer's press and the click that follows its release. */
-  private pressing = false;
+  /** What a pointer pressed, between its press and the click that follows its release. */
+  private pressed: Element | null = null;
   private readonly byPointer = new WeakSet<EventTarget>();
 
   constructor(root: Document) {
-    root.addEventListener('pointerdown', () => (this.pressing = true), true);
+    root.addEventListener(
+      'pointerdown',
+      (event) => (this.pressed = event.target instanceof Element ? event.target : null),
+      true,
+    );
     // A label passes focus to its control in the click after the release: wait for that.
-    const released = () => setTimeout(() => (this.pressing = false), 0);
+    const released = () => setTimeout(() => (this.pressed = null), 0);
     root.addEventListener('pointerup', released, true);
     root.addEventListener('pointercancel', released, true);
     // A key means the keyboard is in use, even if a release went missing (a dialog took it).
-    root.addEventListener('keydown', () => (this.pressing = false), true);
+    root.addEventListener('keydown', () => (this.pressed = null), true);
     root.addEventListener(
       'focusin',
       (event) => {
         if (!event.target) return;
-        if (this.pressing) this.byPointer.add(event.target);
+        // Only what the press reached: a script may move focus elsewhere before the release ends.
+        if (this.pressed && event.target instanceof Element && reached(this.pressed, event.target))
+          this.byPointer.add(event.target);
         else this.byPointer.delete(event.target);
       },
       true,
@@ -31,4 +37,11 @@ export class FocusOrigin {
   fromPointer(target: EventTarget | null): boolean {
     return target !== null && this.byPointer.has(target);
   }
+}
+
+/** Whether pressing `pressed` focuses `focused`: itself, the control it sits in, or its label's control. */
+function reached(pressed: Element, focused: Element): boolean {
+  if (focused.contains(pressed)) return true;
+  const label = pressed.closest('label');
+  return label !== null && label.control === focused;
 }

@@ -67,14 +67,16 @@ export async function pictureProblems(
     problems.push(`canvas is ${image.width}x${image.height}, state says ${state.size}`);
   }
   const R = Number(state.R);
-  // A tube under 5 % of R, a wide fov, the diagnostic solver or a sliver of a canvas may rightly
-  // miss every pixel centre.
+  // A tube under 5 % of R, a wide fov, the diagnostic solver, a sliver of a canvas or a torus
+  // turning edge-on (a tilt speed) may rightly miss every pixel centre.
   const framing: Record<string, string> = {
     eye: '0,0,0',
     target: '0,0,0',
     view: 'shaded',
     fov: '45',
     solver: 'robust',
+    tilt: '28',
+    tiltSpeed: '0',
   };
   if (Number(state.r) < 0.05 * R) framing.r = String(0.4 * R);
   if (image.width < MIN_PICTURE_SIDE || image.height < MIN_PICTURE_SIDE) framing.size = '48x48';
