@@ -21,7 +21,7 @@ import { GpuSession, type FrameResult, type OffscreenTarget } from '../gpu/gpu-s
 import { FrameLoop } from './frame-loop';
 import { FULL_QUALITY, QualityController, type LoopQuality } from './quality-controller';
 import { PatternLibrary } from './pattern-library';
-import { inspectPixel, pixelProblem, type RayInspection } from './ray-inspection';
+import type { RayInspection } from './ray-inspection';
 import { usableState } from './usable-state';
 
 /** Pictures of one moment's settings at chosen animated times (the frames of a video). */
@@ -320,9 +320,11 @@ export class TorusApp {
   /** Everything about the ray through drawing-buffer pixel (x, y); rejects for a point off the picture. */
   inspect(x: number, y: number): Promise<RayInspection> {
     const { width, height } = this.canvas;
-    const problem = pixelProblem(x, y, width, height);
-    if (problem) return Promise.reject(new RangeError(problem));
-    return this.enqueue(() => {
+    return this.enqueue(async () => {
+      // Loaded on first use: the first frame does not wait for the inspector's code.
+      const { inspectPixel, pixelProblem } = await import('./ray-inspection');
+      const problem = pixelProblem(x, y, width, height);
+      if (problem) throw new RangeError(problem);
       const gpu = this.ready();
       return inspectPixel(gpu, this.state, this.clock.seconds(), [width, height], this.texture ?? gpu.fallback, [x, y]);
     });

@@ -1,14 +1,14 @@
 // Benchmark and diagnostic passes, never part of a frame, each made on first use: the peer (the
 // plain classic-solver page's one pass), the solver alone in compute passes, and a shader check
-// that compiles WGSL as the app does.
+// that compiles WGSL as the app does. The peer's and the solver bench's code load on first use.
 
 import type { FrameValues } from '../scene/frame-values';
 import type { Solver } from '../scene/state';
 import type { FrameTimestamps } from './frame-timer';
 import type { GpuContext } from './gpu-context';
-import { PeerRenderer } from './peer-renderer';
+import type { PeerRenderer } from './peer-renderer';
 import { ShaderCompileError, assembleShader, compileShader, type ShaderPart } from './shader-source';
-import { SolverBench, type SolverBenchResult } from './solver-bench';
+import type { SolverBench, SolverBenchResult } from './solver-bench';
 import type { PictureFormats } from './torus-pipelines';
 
 type SubmitTimed = (
@@ -27,7 +27,9 @@ export class GpuDiagnostics {
 
   /** The benchmark peer into the canvas, with the camera and light of `values`; its milliseconds. */
   async peerFrame(values: FrameValues): Promise<number> {
-    this.peer ??= PeerRenderer.create(this.context.device, this.formats.plain);
+    this.peer ??= import('./peer-renderer').then(({ PeerRenderer }) =>
+      PeerRenderer.create(this.context.device, this.formats.plain),
+    );
     const peer = await this.peer;
     const frame = await this.submitTimed((encoder, output, timestamps) =>
       peer.encode(encoder, output.createView(), values, timestamps),
@@ -42,7 +44,9 @@ export class GpuDiagnostics {
     factoredField: boolean,
     readResults = false,
   ): Promise<SolverBenchResult> {
-    this.solverBench ??= SolverBench.create(this.context.device, this.context.timestamps);
+    this.solverBench ??= import('./solver-bench').then(({ SolverBench }) =>
+      SolverBench.create(this.context.device, this.context.timestamps),
+    );
     return (await this.solverBench).run(values, solver, factoredField, readResults);
   }
 

@@ -8,7 +8,7 @@ import { FrameTimer, type FrameTimestamps } from './frame-timer';
 import { GpuUnavailableError, requestGpu, type GpuContext } from './gpu-context';
 import { GpuDiagnostics } from './gpu-diagnostics';
 import { MipmapGenerator } from './mipmaps';
-import { RayInspector } from './ray-inspector';
+import type { RayInspector } from './ray-inspector';
 import { PATTERN_FORMAT, fallbackTexture, type TextureUploader } from './textures';
 import type { PictureFormats } from './torus-pipelines';
 import { TorusRenderer } from './torus-renderer';
@@ -135,10 +135,10 @@ export class GpuSession {
     return { device: this.device, mipmaps: this.mipmaps };
   }
 
-  /** The ray inspector, made on first use. */
+  /** The ray inspector, loaded and made on first use (its code is not part of the first frame's). */
   rayInspector(): Promise<RayInspector> {
     if (!this.inspector) {
-      const made = RayInspector.create(this.device);
+      const made = import('./ray-inspector').then(({ RayInspector }) => RayInspector.create(this.device));
       made.catch(() => {
         if (this.inspector === made) this.inspector = null;
       });

@@ -6,7 +6,24 @@ import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
 import type { FrameValues } from '../scene/frame-values';
 import { passTimestamps, type FrameTimestamps } from './frame-timer';
 import { createFullscreenPipeline } from './fullscreen-pipeline';
-import { PEER_SHADER_PARTS, assembleShader, compileShader } from './shader-source';
+import peer from '../../shaders/peer.wgsl?raw';
+import {
+  BINDINGS_PART,
+  CLASSIC_PARTS,
+  FULLSCREEN_PART,
+  assembleShader,
+  compileShader,
+  part,
+  type ShaderPart,
+} from './shader-source';
+
+/** The plain classic-solver page's one pass. */
+export const PEER_SHADER_PARTS: readonly ShaderPart[] = [
+  BINDINGS_PART,
+  FULLSCREEN_PART,
+  ...CLASSIC_PARTS,
+  part('peer.wgsl', peer),
+];
 
 export class PeerRenderer {
   private readonly uniformData = new ArrayBuffer(FRAME_SIZE);

@@ -8,13 +8,24 @@ import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
 import type { FrameValues } from '../scene/frame-values';
 import { overrideConstants, variantKey, type ShaderVariant } from '../scene/shader-variant';
 import type { Filter } from '../scene/state';
+import inspect from '../../shaders/inspect.wgsl?raw';
 import {
-  INSPECT_SHADER_PARTS,
+  BINDINGS_PART,
+  PICTURE_PARTS,
   assembleShader,
   compileShader,
+  part,
   pipelineConstants,
   type AssembledShader,
+  type ShaderPart,
 } from './shader-source';
+
+/** One ray's solve, roots, surface and light, in a compute pass (loaded with the inspector). */
+export const INSPECT_SHADER_PARTS: readonly ShaderPart[] = [
+  BINDINGS_PART,
+  ...PICTURE_PARTS,
+  part('inspect.wgsl', inspect),
+];
 
 /** The sixteen vec4 rows shaders/inspect.wgsl writes, in its order. */
 export type InspectionRows = readonly (readonly [number, number, number, number])[];

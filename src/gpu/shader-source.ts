@@ -6,15 +6,12 @@ import bindings from '../../shaders/bindings.wgsl?raw';
 import cameraRay from '../../shaders/camera-ray.wgsl?raw';
 import classicTorus from '../../shaders/classic-torus.wgsl?raw';
 import fullscreen from '../../shaders/fullscreen.wgsl?raw';
-import inspect from '../../shaders/inspect.wgsl?raw';
 import mipmap from '../../shaders/mipmap.wgsl?raw';
-import peer from '../../shaders/peer.wgsl?raw';
 import picture from '../../shaders/picture.wgsl?raw';
 import pixelList from '../../shaders/pixel-list.wgsl?raw';
 import primary from '../../shaders/primary.wgsl?raw';
 import refine from '../../shaders/refine.wgsl?raw';
 import shading from '../../shaders/shading.wgsl?raw';
-import solverBench from '../../shaders/solver-bench.wgsl?raw';
 import supersample from '../../shaders/supersample.wgsl?raw';
 import torusMarch from '../../shaders/torus-march.wgsl?raw';
 import torusQuartic from '../../shaders/torus-quartic.wgsl?raw';
@@ -41,10 +38,11 @@ export interface AssembledShader {
   locate(line: number): SourceLocation;
 }
 
-const part = (file: string, code: string): ShaderPart => ({ file: `shaders/${file}`, code });
+/** A WGSL file of `shaders/` and its text. */
+export const part = (file: string, code: string): ShaderPart => ({ file: `shaders/${file}`, code });
 
 /** The solver: the quartic's set-up, the straight-line march and the full search. */
-const SOLVER_PARTS: readonly ShaderPart[] = [
+export const SOLVER_PARTS: readonly ShaderPart[] = [
   part('camera-ray.wgsl', cameraRay),
   part('torus-quartic.wgsl', torusQuartic),
   part('torus-march.wgsl', torusMarch),
@@ -53,7 +51,7 @@ const SOLVER_PARTS: readonly ShaderPart[] = [
 ];
 
 /** What one ray shows: the solver, the surface, the light and the picture's functions. */
-const PICTURE_PARTS: readonly ShaderPart[] = [
+export const PICTURE_PARTS: readonly ShaderPart[] = [
   ...SOLVER_PARTS,
   part('torus-surface.wgsl', torusSurface),
   part('torus-shadow.wgsl', torusShadow),
@@ -70,20 +68,6 @@ export const RENDER_SHADER_PARTS: readonly ShaderPart[] = [
   part('primary.wgsl', primary),
   part('refine.wgsl', refine),
   part('supersample.wgsl', supersample),
-];
-
-/** The ray inspector: one ray's solve, roots, surface and light, in a compute pass. */
-export const INSPECT_SHADER_PARTS: readonly ShaderPart[] = [
-  part('bindings.wgsl', bindings),
-  ...PICTURE_PARTS,
-  part('inspect.wgsl', inspect),
-];
-
-/** The solver alone, in compute passes: benchmark and the GPU side of the twin check. */
-export const SOLVER_BENCH_SHADER_PARTS: readonly ShaderPart[] = [
-  part('bindings.wgsl', bindings),
-  ...SOLVER_PARTS,
-  part('solver-bench.wgsl', solverBench),
 ];
 
 /** Anti-aliasing edge pass: lists the blocks with edge pixels for the supersampling pass. */
@@ -105,13 +89,16 @@ export const MIPMAP_SHADER_PARTS: readonly ShaderPart[] = [
   part('mipmap.wgsl', mipmap),
 ];
 
-/** The benchmark peer: the plain classic-solver page's one pass. */
-export const PEER_SHADER_PARTS: readonly ShaderPart[] = [
-  part('bindings.wgsl', bindings),
-  part('fullscreen.wgsl', fullscreen),
+/** Shared by every module that binds the picture's resources (`shaders/bindings.wgsl`). */
+export const BINDINGS_PART = part('bindings.wgsl', bindings);
+
+/** The full-screen triangle's vertex stage. */
+export const FULLSCREEN_PART = part('fullscreen.wgsl', fullscreen);
+
+/** The camera ray of a pixel and the classic solver, for the benchmark's peer page. */
+export const CLASSIC_PARTS: readonly ShaderPart[] = [
   part('camera-ray.wgsl', cameraRay),
   part('classic-torus.wgsl', classicTorus),
-  part('peer.wgsl', peer),
 ];
 
 export function assembleShader(parts: readonly ShaderPart[]): AssembledShader {

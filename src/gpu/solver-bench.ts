@@ -9,13 +9,24 @@ import type { FrameValues } from '../scene/frame-values';
 import { SOLVER_CONSTANTS } from '../scene/solver-constants';
 import type { Solver } from '../scene/state';
 import { FrameTimer } from './frame-timer';
+import solverBench from '../../shaders/solver-bench.wgsl?raw';
 import {
-  SOLVER_BENCH_SHADER_PARTS,
+  BINDINGS_PART,
+  SOLVER_PARTS,
   assembleShader,
   compileShader,
+  part,
   pipelineConstants,
   type AssembledShader,
+  type ShaderPart,
 } from './shader-source';
+
+/** The solver alone in compute passes: the benchmark and the GPU side of the twin check. */
+export const SOLVER_BENCH_SHADER_PARTS: readonly ShaderPart[] = [
+  BINDINGS_PART,
+  ...SOLVER_PARTS,
+  part('solver-bench.wgsl', solverBench),
+];
 
 export interface SolverBenchResult {
   readonly rays: number;

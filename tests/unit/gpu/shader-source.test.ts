@@ -3,18 +3,18 @@
 
 import { readdirSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { PEER_SHADER_PARTS } from '../../../src/gpu/peer-renderer';
+import { INSPECT_SHADER_PARTS } from '../../../src/gpu/ray-inspector';
 import {
   EDGE_SHADER_PARTS,
-  INSPECT_SHADER_PARTS,
   MIPMAP_SHADER_PARTS,
-  PEER_SHADER_PARTS,
   RENDER_SHADER_PARTS,
-  SOLVER_BENCH_SHADER_PARTS,
   UPSCALE_SHADER_PARTS,
   assembleShader,
   describeCompilation,
   pipelineConstants,
 } from '../../../src/gpu/shader-source';
+import { SOLVER_BENCH_SHADER_PARTS } from '../../../src/gpu/solver-bench';
 import { MARCH_STEPS, MARCH_STEPS_AFTER } from '../../../src/scene/solver-constants';
 
 const PROGRAMS = [
