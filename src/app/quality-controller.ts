@@ -3,6 +3,8 @@
 // resolution) so that frames keep within the frame budget, and climbs back when there is
 // headroom. Hysteresis keeps the picture from pumping: it steps down only after frames over
 // budget in a row, up only after a run of frames well under what the next level would cost.
+// Down, it skips as many rungs as the overrun asks for (each rung costs about 0.7 of the one
+// above), so that a slow adapter reaches its level in a few frames, not one rung per two frames.
 
 /** What a loop frame is drawn at. */
 export interface LoopQuality {
@@ -15,13 +17,15 @@ export const FULL_QUALITY: LoopQuality = { scale: 1, antialias: true };
 
 /** 30 frames per second. */
 export const FRAME_BUDGET_MS = 1000 / 30;
-/** Each rung of scale traces about 0.7 of the pixels of the one above. */
-const SCALE_STEP = Math.sqrt(0.7);
+/** What a rung costs beside the one above: deferring anti-aliasing, or 0.7 of the pixels. */
+const RUNG_COST = 0.7;
+/** Each rung of scale traces RUNG_COST of the pixels of the one above. */
+const SCALE_STEP = Math.sqrt(RUNG_COST);
 /** Frames over budget in a row before stepping down, and under the next rung's cost before stepping up. */
 const FRAMES_TO_LOWER = 2;
 const FRAMES_TO_RAISE = 12;
 /** Stepping up multiplies a frame's cost by about 1/0.7; only climb when that leaves a margin. */
-const RAISE_BELOW = 0.7 * 0.85;
+const RAISE_BELOW = RUNG_COST * 0.85;
 
 /** The ladder from full quality down to half the CSS resolution per axis at `devicePixelRatio`. */
 export function qualityLadder(devicePixelRatio: number): LoopQuality[] {
@@ -36,6 +40,8 @@ export class QualityController {
   private readonly ladder: LoopQuality[];
   private level = 0;
   private over = 0;
+  /** The shortest interval of the current run of frames over budget. */
+  private overBy = Number.POSITIVE_INFINITY;
   private under = 0;
 
   constructor(
@@ -60,13 +66,17 @@ export class QualityController {
     if (intervalMs > this.budgetMs) {
       this.under = 0;
       this.over += 1;
+      this.overBy = Math.min(this.overBy, intervalMs);
       if (this.over >= FRAMES_TO_LOWER && this.level < this.ladder.length - 1) {
-        this.level += 1;
+        const rungs = Math.floor(Math.log(this.overBy / this.budgetMs) / -Math.log(RUNG_COST));
+        this.level = Math.min(this.ladder.length - 1, this.level + Math.max(1, rungs));
         this.over = 0;
+        this.overBy = Number.POSITIVE_INFINITY;
       }
       return;
     }
     this.over = 0;
+    this.overBy = Number.POSITIVE_INFINITY;
     if (intervalMs < this.budgetMs * RAISE_BELOW) {
       this.under += 1;
       if (this.under >= FRAMES_TO_RAISE && this.level > 0) {

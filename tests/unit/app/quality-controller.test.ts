@@ -1,5 +1,5 @@
 // The animation loop's quality controller: the ladder stops at half the CSS resolution, frames
-// over budget step down, frames well under step back up, and the level holds steady (no pumping)
+// over budget step down (by as many rungs as the overrun asks for), frames well under step back up, and the level holds steady (no pumping)
 // when frames sit near the budget.
 
 import { describe, expect, it } from 'vitest';
@@ -24,7 +24,7 @@ describe('qualityLadder', () => {
 });
 
 describe('QualityController', () => {
-  it('steps down after frames over budget, one rung at a time, to the floor and no further', () => {
+  it('steps down after frames over budget, to the floor and no further', () => {
     const controller = new QualityController(1);
     const ladder = qualityLadder(1);
     for (let k = 0; k < 2 * ladder.length; k++) controller.record(FRAME_BUDGET_MS * 3);
@@ -41,6 +41,24 @@ describe('QualityController', () => {
     expect(controller.current).toEqual(FULL_QUALITY);
     controller.record(FRAME_BUDGET_MS * 2);
     expect(controller.current).toEqual({ scale: 1, antialias: false });
+  });
+
+  it('skips as many rungs as the shorter of two slow frames asks for, each rung about 0.7 of the cost', () => {
+    const ladder = qualityLadder(2);
+    const at = (controller: QualityController) =>
+      ladder.findIndex((q) => q.scale === controller.current.scale && q.antialias === controller.current.antialias);
+    const slow = new QualityController(2);
+    slow.record(FRAME_BUDGET_MS * 10);
+    slow.record(FRAME_BUDGET_MS * 3);
+    // 3× over: three rungs (0.7³ = 0.34 of the cost), the deepest cut that does not undershoot.
+    expect(at(slow)).toBe(3);
+    slow.record(FRAME_BUDGET_MS * 1.2);
+    slow.record(FRAME_BUDGET_MS * 1.2);
+    expect(at(slow)).toBe(4);
+    const verySlow = new QualityController(2);
+    verySlow.record(FRAME_BUDGET_MS * 40);
+    verySlow.record(FRAME_BUDGET_MS * 40);
+    expect(verySlow.current).toEqual(verySlow.lowest);
   });
 
   it('climbs back only after a run of frames well under what the next rung would cost', () => {
