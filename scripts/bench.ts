@@ -147,18 +147,28 @@ async function measureAnimation(session: BrowserSession, deviceScaleFactor: numb
   return { deviceScaleFactor, ...result };
 }
 
-/** Navigation to torusApp.ready, each in a browser launched afresh (cold shader cache). */
-async function measureFirstFrame(): Promise<number[]> {
-  const samples: number[] = [];
+/** The start's performance marks (src/app/torus-app.ts), in the order they come. */
+const START_MARKS = ['torus:gpu-device', 'torus:gpu-session', 'torus:pattern', 'torus:first-frame'] as const;
+
+type StartTimes = Partial<Record<(typeof START_MARKS)[number], number>> & { ready: number };
+
+/** Navigation to each start mark and to torusApp.ready, each in a browser launched afresh (cold shader cache). */
+async function measureFirstFrame(): Promise<StartTimes[]> {
+  const samples: StartTimes[] = [];
   for (let k = 0; k < 3; k++) {
     const fresh = await BrowserSession.start();
     try {
       const app = await fresh.open('', { waitReady: false });
       samples.push(
-        await app.page.evaluate(async () => {
+        await app.page.evaluate(async (names) => {
           await window.torusApp.ready;
-          return performance.now();
-        }),
+          const times: Record<string, number> = { ready: performance.now() };
+          for (const name of names) {
+            const mark = performance.getEntriesByName(name, 'mark')[0];
+            if (mark) times[name] = mark.startTime;
+          }
+          return times as StartTimes;
+        }, START_MARKS),
       );
     } finally {
       await fresh.close();
@@ -229,9 +239,14 @@ try {
 
   const firstFrames = await measureFirstFrame();
   const js = productionJsGzipBytes();
-  console.log(
-    `\nNavigation to first frame, fresh browser each (median of 3): ${median(firstFrames).toFixed(0)} ms [${firstFrames.map((s) => s.toFixed(0)).join(', ')}]`,
-  );
+  const startFigure = (name: keyof StartTimes): string => {
+    const values = firstFrames.map((t) => t[name]).filter((v): v is number => v !== undefined);
+    return `${median(values).toFixed(0)} ms [${values.map((v) => v.toFixed(0)).join(', ')}]`;
+  };
+  console.log('\nStart, fresh browser each, from navigation (median of 3):');
+  console.log(`  GPU device ${startFigure('torus:gpu-device')}; first pipelines ${startFigure('torus:gpu-session')}`);
+  console.log(`  pattern texture ${startFigure('torus:pattern')}`);
+  console.log(`  first full-quality frame ${startFigure('torus:first-frame')}; torusApp.ready ${startFigure('ready')}`);
   console.log(
     `Production JS, gzipped: ${(js.firstFrame / 1024).toFixed(1)} kB loaded for the first frame, ${(js.onUse / 1024).toFixed(1)} kB loaded on use`,
   );

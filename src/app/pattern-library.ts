@@ -2,13 +2,7 @@
 // page, like any user image) and images the user adds. Textures are made on first use and kept.
 
 import { BUILT_IN_PATTERNS } from '../scene/state';
-import {
-  TextureLoadError,
-  loadTexture,
-  textureFromBlob,
-  type LoadedImage,
-  type TextureUploader,
-} from '../gpu/textures';
+import { TextureLoadError, fetchImage, textureFromBlob, type LoadedImage, type TextureUploader } from '../gpu/textures';
 
 export interface Pattern {
   readonly name: string;
@@ -16,7 +10,11 @@ export interface Pattern {
   readonly load: (uploader: TextureUploader) => Promise<LoadedImage>;
 }
 
-const BUILT_IN_URLS: Record<(typeof BUILT_IN_PATTERNS)[number], string> = {
+type BuiltInPattern = (typeof BUILT_IN_PATTERNS)[number];
+
+const isBuiltIn = (name: string): name is BuiltInPattern => (BUILT_IN_PATTERNS as readonly string[]).includes(name);
+
+const BUILT_IN_URLS: Record<BuiltInPattern, string> = {
   checkered: new URL('../../textures/checkered.png', import.meta.url).href,
   geometric: new URL('../../textures/geometric.png', import.meta.url).href,
   waves: new URL('../../textures/waves.png', import.meta.url).href,
@@ -31,8 +29,11 @@ export class PatternLibrary {
   private readonly patterns: Pattern[] = BUILT_IN_PATTERNS.map((name) => ({
     name,
     label: capitalised(name),
-    load: (uploader: TextureUploader) => loadTexture(uploader, BUILT_IN_URLS[name], `textures/${name}.png`),
+    load: (uploader: TextureUploader) =>
+      this.fetchBuiltIn(name).then((blob) => textureFromBlob(uploader, blob, `textures/${name}.png`)),
   }));
+  /** Built-in image files, fetched once (the first one while the GPU starts). */
+  private readonly files = new Map<string, Promise<Blob>>();
   private readonly textures = new Map<string, Promise<LoadedImage>>();
   private userCount = 0;
 
@@ -42,6 +43,22 @@ export class PatternLibrary {
 
   has(name: string): boolean {
     return this.patterns.some((p) => p.name === name);
+  }
+
+  /** Starts fetching a built-in pattern's file, so that the GPU's start and the download overlap. */
+  prefetch(name: string): void {
+    if (isBuiltIn(name)) this.fetchBuiltIn(name).catch(() => undefined);
+  }
+
+  private fetchBuiltIn(name: BuiltInPattern): Promise<Blob> {
+    let pending = this.files.get(name);
+    if (!pending) {
+      pending = fetchImage(BUILT_IN_URLS[name], `textures/${name}.png`);
+      // A failed download is not kept, so choosing the pattern again retries it.
+      pending.catch(() => this.files.delete(name));
+      this.files.set(name, pending);
+    }
+    return pending;
   }
 
   /** The pattern's texture, loading it on first use; rejects with TextureLoadError. */

@@ -81,6 +81,8 @@ export class TorusApp {
 
   /** Acquires the GPU, builds every resource and draws the first frame. */
   async start(): Promise<void> {
+    // The pattern's file downloads while the GPU starts.
+    this.patterns.prefetch(this.state.pattern);
     this.gpu = await this.createScene();
     performance.mark('torus:gpu-session');
     const asked = this.state;

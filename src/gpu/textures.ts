@@ -26,8 +26,8 @@ export interface LoadedImage {
   readonly downscaledFrom: { width: number; height: number } | null;
 }
 
-/** fetch → createImageBitmap → copyExternalImageToTexture, then the mip chain. */
-export async function loadTexture(uploader: TextureUploader, url: string, label = url): Promise<LoadedImage> {
+/** An image file's bytes; rejects with TextureLoadError. */
+export async function fetchImage(url: string, label = url): Promise<Blob> {
   let response: Response;
   try {
     response = await fetch(url);
@@ -35,7 +35,11 @@ export async function loadTexture(uploader: TextureUploader, url: string, label 
     throw new TextureLoadError(`could not fetch ${label}: ${String(error)}`);
   }
   if (!response.ok) throw new TextureLoadError(`could not fetch ${label}: HTTP ${response.status}`);
-  return textureFromBlob(uploader, await response.blob(), label);
+  try {
+    return await response.blob();
+  } catch (error) {
+    throw new TextureLoadError(`could not fetch ${label}: ${String(error)}`);
+  }
 }
 
 /** Files above this are refused before decoding: they would not fit a texture anyway. */
