@@ -46,6 +46,8 @@ export interface RayInspection {
   readonly roots: { readonly robust: number[]; readonly classic: number[]; readonly reference: number[] };
   /** Where the solvers' roots and the reference's differ, in words; empty when they agree. */
   readonly disagreements: string[];
+  /** Roots within this world distance (plus SAME_ROOT of their distance) count as the same root. */
+  readonly rootTolerance: number;
   /** F along the ray for plotting: t⁴ + A t² + B t + C in the R = 1 frame (float64), t = tMin the eye. */
   readonly quartic: {
     readonly coefficients: QuarticCoefficients;
@@ -56,7 +58,7 @@ export interface RayInspection {
 }
 
 /** Roots within this fraction of the distance (and of r) count as the same root. */
-const SAME_ROOT = 1e-4;
+export const SAME_ROOT = 1e-4;
 
 function compareRoots(name: string, roots: number[], reference: number[], tolerance: number): string[] {
   if (roots.length !== reference.length) {
@@ -135,6 +137,7 @@ export function describeInspection(
     antialiased: options.antialiasing && row(3)[1] > 0.5,
     roots: { robust, classic, reference },
     disagreements,
+    rootTolerance: tolerance,
     quartic: { coefficients: ray.coefficients, tMin: ray.tMin, span: [-ray.halfChord, ray.halfChord], majorRadius: R },
   };
 }

@@ -148,6 +148,12 @@ const PARAMS = {
 export type ParamName = keyof typeof PARAMS;
 export const PARAM_NAMES = Object.keys(PARAMS) as ParamName[];
 
+/**
+ * Parameters the page reads itself, outside the scene state: the ray inspector's `inspect=fx,fy`
+ * (src/ui/inspect-link.ts). Never warned about as unknown here, never part of state().
+ */
+export const PAGE_PARAM_NAMES: readonly string[] = ['inspect'];
+
 export type ParamInput = Readonly<Record<string, unknown>>;
 
 /** A value that was not used, and what is used instead. */
@@ -209,6 +215,7 @@ export function applyParams(base: SceneState, input: Iterable<readonly [string, 
   for (const [name, raw] of input) {
     if (seen.has(name)) continue;
     seen.add(name);
+    if (PAGE_PARAM_NAMES.includes(name)) continue;
     if (!isParamName(name)) {
       warnings.push(paramWarning(name, null, 'is no parameter of this page (names are case-sensitive)', null));
       continue;

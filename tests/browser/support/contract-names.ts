@@ -38,3 +38,6 @@ export const PARAMETER_NAMES: readonly string[] = [
   ...Object.keys(CHOICE_NAMES),
   ...SWITCH_NAMES,
 ];
+
+/** Parameters of the page rather than the scene (the ray inspector's point): never in state(). */
+export const PAGE_NAMES: readonly string[] = ['inspect'];

@@ -4,9 +4,15 @@
 // on a parameter the two read as different kinds (a switch, a choice, a number).
 
 import { describe, expect, it } from 'vitest';
-import { PARAM_NAMES, applyParams, formatState } from '../../../src/scene/params';
+import { PAGE_PARAM_NAMES, PARAM_NAMES, applyParams, formatState, parseQuery } from '../../../src/scene/params';
 import { BUILT_IN_PATTERNS, DEFAULT_STATE, FILTERS, LIGHT_FRAMES, SOLVERS, VIEWS } from '../../../src/scene/state';
-import { CHOICE_NAMES, NUMBER_NAMES, PARAMETER_NAMES, SWITCH_NAMES } from '../../browser/support/contract-names';
+import {
+  CHOICE_NAMES,
+  NUMBER_NAMES,
+  PAGE_NAMES,
+  PARAMETER_NAMES,
+  SWITCH_NAMES,
+} from '../../browser/support/contract-names';
 
 /** "the app has X but the oracle lacks it" and the other way round, for one table. */
 function differences(table: string, app: readonly string[], oracle: readonly string[]): string[] {
@@ -67,5 +73,15 @@ describe('the oracle and the app name the same things', () => {
   it('every parameter the app reports is one the oracle checks', () => {
     const reported = Object.keys(formatState({ ...DEFAULT_STATE, eye: [0, 1, 3], size: { width: 4, height: 3 } }));
     expect(differences('state()', reported, PARAMETER_NAMES)).toEqual([]);
+  });
+
+  it('the same page parameters, which the scene neither warns about nor reports', () => {
+    expect(differences('page parameters', PAGE_PARAM_NAMES, PAGE_NAMES)).toEqual([]);
+    expect(PAGE_NAMES.filter((name) => PARAMETER_NAMES.includes(name))).toEqual([]);
+    for (const name of PAGE_NAMES) {
+      const parsed = parseQuery(`${name}=0.5,0.5&${name}=2,x`);
+      expect(parsed.warnings, name).toEqual([]);
+      expect(Object.keys(formatState(parsed.state))).not.toContain(name);
+    }
   });
 });

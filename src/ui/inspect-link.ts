@@ -1,0 +1,47 @@
+// The inspector's place in a link: `inspect=fx,fy`, fractions (0 to 1) of the canvas's width and
+// height, read with the contract's rules (Number() of the trimmed text). It is page state, not
+// scene state: torusApp.state() leaves it out, and Copy link and the address carry it while the
+// inspector is open. Converts between a fraction and the drawing-buffer pixel it falls in.
+
+export type Fraction = readonly [fx: number, fy: number];
+
+export const INSPECT_PARAM = 'inspect';
+
+/** Digits a link keeps: a step of 1e-4 is finer than half a pixel of a 4096-pixel side. */
+const DIGITS = 4;
+
+export type ParsedFraction = { ok: true; fraction: Fraction } | { ok: false; reason: string };
+
+export function parseFraction(text: string): ParsedFraction {
+  const parts = text.split(',');
+  const values = parts.map((part) => (part.trim() === '' ? Number.NaN : Number(part.trim())));
+  if (parts.length !== 2 || values.some((v) => !Number.isFinite(v))) {
+    return { ok: false, reason: 'must be two numbers, fx,fy' };
+  }
+  const [fx = 0, fy = 0] = values;
+  if (fx < 0 || fx > 1 || fy < 0 || fy > 1) return { ok: false, reason: 'must be two fractions from 0 to 1' };
+  return { ok: true, fraction: [fx, fy] };
+}
+
+export const formatFraction = ([fx, fy]: Fraction): string =>
+  `${Number(fx.toFixed(DIGITS))},${Number(fy.toFixed(DIGITS))}`;
+
+/** The drawing-buffer pixel that the fraction falls in (1 itself falls in the last pixel). */
+export function pixelAt([fx, fy]: Fraction, width: number, height: number): [number, number] {
+  const at = (f: number, size: number) => Math.min(size - 1, Math.max(0, Math.floor(f * size)));
+  return [at(fx, width), at(fy, height)];
+}
+
+/** The fraction of a pixel's centre. */
+export const fractionOf = ([x, y]: readonly [number, number], width: number, height: number): Fraction => [
+  (x + 0.5) / width,
+  (y + 0.5) / height,
+];
+
+/** `query` (no leading ?) with `inspect=` set (written as the other parameters are), or as it is without a fraction. */
+export function withFraction(query: string, fraction: Fraction | null): string {
+  if (!fraction) return query;
+  const params = new URLSearchParams(query);
+  params.set(INSPECT_PARAM, formatFraction(fraction));
+  return params.toString();
+}

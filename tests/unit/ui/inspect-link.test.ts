@@ -1,0 +1,33 @@
+// The inspector's `inspect=fx,fy`: what it accepts and refuses (named cases), a pixel's fraction
+// falls back in the same pixel at every size, and the link carries it as the other parameters are.
+
+import { describe, expect, it } from 'vitest';
+import { formatFraction, fractionOf, parseFraction, pixelAt, withFraction } from '../../../src/ui/inspect-link';
+
+describe('inspect=fx,fy', () => {
+  it('takes two fractions from 0 to 1, and refuses anything else', () => {
+    expect(parseFraction('0.5,0.25')).toEqual({ ok: true, fraction: [0.5, 0.25] });
+    expect(parseFraction(' 0 , 1 ')).toEqual({ ok: true, fraction: [0, 1] });
+    for (const bad of ['2,x', '0.5', '0.5,0.5,0.5', ',0.5', '1.01,0', '-0.1,0.5', 'NaN,0', 'Infinity,0', '']) {
+      expect(parseFraction(bad).ok, bad).toBe(false);
+    }
+  });
+
+  it('brings every pixel back to itself through a link, up to 4096 a side', () => {
+    for (const size of [1, 2, 97, 236, 1280, 4096]) {
+      for (const x of [0, 1, Math.floor(size / 3), size - 1].filter((k) => k < size)) {
+        const text = formatFraction(fractionOf([x, x], size, size));
+        const parsed = parseFraction(text);
+        if (!parsed.ok) throw new Error(text);
+        expect(pixelAt(parsed.fraction, size, size), `${x} of ${size}`).toEqual([x, x]);
+      }
+    }
+    expect(pixelAt([1, 1], 10, 20)).toEqual([9, 19]);
+  });
+
+  it('adds itself to a query, and leaves a query alone without one', () => {
+    expect(withFraction('animate=0', [0.5, 0.25])).toBe('animate=0&inspect=0.5%2C0.25');
+    expect(withFraction('', [0.5, 0.25])).toBe('inspect=0.5%2C0.25');
+    expect(withFraction('animate=0', null)).toBe('animate=0');
+  });
+});
