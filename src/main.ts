@@ -5,7 +5,7 @@ import './style.css';
 import { TorusApp } from './app/torus-app';
 import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
-import { parseQuery } from './scene/params';
+import { paramWarning, parseQuery } from './scene/params';
 import { BUILT_IN_PATTERNS, DEFAULT_STATE } from './scene/state';
 import { bindGlideSwitch, CameraMover } from './ui/camera-mover';
 import { bindControls } from './ui/controls';
@@ -13,6 +13,9 @@ import { bindExport, fillExportSizes } from './ui/export-controls';
 import { showFatalError } from './ui/fatal-error';
 import { FocusOrigin } from './ui/focus-origin';
 import { FrameStats } from './ui/frame-stats';
+import { INSPECT_PARAM, parseFraction, withFraction, type Fraction } from './ui/inspect-link';
+import { InspectMode } from './ui/inspect-mode';
+import { InspectorPanel } from './ui/inspector-panel';
 import { bindImageInput } from './ui/image-input';
 import { pageShortcuts } from './ui/key-map';
 import { Notices } from './ui/notices';
@@ -54,6 +57,18 @@ const app = new TorusApp(
 stateNotices = new StateNotices(notices, app);
 let source: WarningSource = 'link';
 for (const warning of parsed.warnings) stateNotices.warn(warning, source);
+// The inspector's point (page state, not scene state): opened once the first frame is drawn.
+let inspectAt: Fraction | null = null;
+const askedPoint = new URLSearchParams(window.location.search).get(INSPECT_PARAM);
+if (askedPoint !== null) {
+  const point = parseFraction(askedPoint);
+  if (point.ok) inspectAt = point.fraction;
+  else {
+    const warning = paramWarning(INSPECT_PARAM, askedPoint, `${point.reason}; the inspector stays closed`, null);
+    console.warn(warning.message);
+    stateNotices.warn(warning, 'link');
+  }
+}
 app.onWarning = (warning) => stateNotices.warn(warning, source);
 
 const exportSize = element<HTMLSelectElement>('#export-size');
@@ -98,13 +113,45 @@ bindControls(
   },
   report,
 );
-bindPanelToggle(element<HTMLButtonElement>('#settings-toggle'), element<HTMLElement>('#panel'));
+const showPanel = bindPanelToggle(element<HTMLButtonElement>('#settings-toggle'), element<HTMLElement>('#panel'));
 buildSettingsPanel(element<HTMLElement>('#settings-body'), app, report);
+
+const inspectorPanel = new InspectorPanel(
+  {
+    section: element<HTMLElement>('#inspector'),
+    summary: element<HTMLElement>('#inspect-summary'),
+    plot: element<HTMLElement>('#inspect-plot') as unknown as SVGSVGElement,
+    roots: element<HTMLElement>('#inspect-roots'),
+    details: element<HTMLElement>('#inspect-details'),
+    copy: element<HTMLButtonElement>('#copy-inspection'),
+    json: element<HTMLTextAreaElement>('#inspection-json'),
+  },
+  notices,
+);
+const inspector = new InspectMode(
+  app,
+  {
+    button: element<HTMLButtonElement>('#inspect'),
+    canvas,
+    section: element<HTMLElement>('#inspector'),
+    marker: element<HTMLElement>('#inspect-marker'),
+    crosshair: element<HTMLElement>('#inspect-crosshair'),
+    showPanel,
+    settingsPanel: element<HTMLElement>('#panel'),
+  },
+  inspectorPanel,
+  report,
+);
+element<HTMLButtonElement>('#close-inspector').addEventListener('click', () => void inspector.leave().catch(report));
+void ready.then(() => (inspectAt ? inspector.enter(inspectAt) : undefined)).catch(() => undefined);
 
 const mover = new CameraMover(canvas, app, report);
 bindGlideSwitch(element<HTMLInputElement>('#camera-glide'), element<HTMLElement>('#camera-glide-note'), mover);
-bindOrbitControls(canvas, mover, app, report);
-const shortcuts = pageShortcuts(app, mover);
+bindOrbitControls(canvas, mover, app, report, {
+  active: () => inspector.active,
+  tap: (x, y) => inspector.tapAt(x, y),
+});
+const shortcuts = pageShortcuts(app, mover, inspector);
 bindShortcuts(shortcuts, canvas, new FocusOrigin(document), report);
 listShortcuts(element<HTMLElement>('#keys'), shortcuts);
 
@@ -112,11 +159,18 @@ const imageFile = element<HTMLInputElement>('#image-file');
 element<HTMLButtonElement>('#add-image').addEventListener('click', () => imageFile.click());
 bindImageInput(imageFile, document.body, app, report);
 
-bindUrlSync(app);
+// Links carry the scene and, while the inspector shows a point, that point.
+const linked = {
+  urlQuery: () => withFraction(app.urlQuery(), inspector.fraction),
+  subscribe: (listener: () => void) => {
+    app.subscribe(listener);
+    inspector.subscribe(listener);
+  },
+};
+bindUrlSync(linked);
 const builtIn: readonly string[] = BUILT_IN_PATTERNS;
 bindCopyLink(element<HTMLButtonElement>('#copy-link'), element<HTMLInputElement>('#link-field'), notices, {
-  urlQuery: () => app.urlQuery(),
-  subscribe: (listener) => app.subscribe(listener),
+  ...linked,
   showsOwnImage: () => !builtIn.includes(app.getState().pattern),
 });
 bindExport(

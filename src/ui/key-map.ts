@@ -1,6 +1,7 @@
-// The page's keys: Space, T, N and R anywhere (outside a control that uses the key), and the
+// The page's keys: Space, T, N, R and I anywhere (outside a control that uses the key), and the
 // camera keys where the picture (or nothing) has focus: arrows orbit, Shift + arrows pan, + and −
-// zoom. One table, shown in the page as it is bound.
+// zoom. In inspect mode the arrows move the crosshair instead, Enter inspects under it and Escape
+// leaves the mode. One table, shown in the page as it is bound.
 
 import type { CameraMover } from './camera-mover';
 import { nextPattern, togglePlaying, toggleTexture, type ControlledApp } from './controls';
@@ -13,36 +14,54 @@ export const ZOOM_STEP = 1.15;
 /** CSS pixels one Shift + arrow pans. */
 export const PAN_STEP = 24;
 
-export function pageShortcuts(app: ControlledApp, mover: CameraMover): Shortcut[] {
-  const turn = (key: string, azimuth: number, elevation: number): Shortcut => ({
+/** What the keys need of the ray inspector's mode. */
+export interface InspectKeys {
+  readonly active: boolean;
+  toggle(): Promise<void> | void;
+  /** Moves the crosshair by (dx, dy) steps; `far`: by the larger step. */
+  moveCrosshair(dx: number, dy: number, far: boolean): void;
+  inspectCrosshair(): Promise<void> | void;
+  leave(): Promise<void> | void;
+}
+
+export function pageShortcuts(app: ControlledApp, mover: CameraMover, inspector: InspectKeys): Shortcut[] {
+  const inspecting = () => inspector.active;
+  // Arrow keys: directions of a drag; in inspect mode they move the crosshair the same way.
+  const turn = (key: string, dx: number, dy: number): Shortcut => ({
     keys: [key],
     label: '← → ↑ ↓',
-    what: 'turn the camera (picture focused)',
+    what: 'turn the camera; in inspect mode, move the crosshair (picture focused)',
     onPicture: true,
-    run: () => mover.orbit(azimuth, elevation),
+    run: () => (inspecting() ? inspector.moveCrosshair(dx, dy, false) : mover.orbit(-dx * ORBIT_STEP, dy * ORBIT_STEP)),
   });
   const slide = (key: string, dx: number, dy: number): Shortcut => ({
     keys: [key],
     label: 'Shift + arrows',
-    what: 'pan',
+    what: 'pan; in inspect mode, move the crosshair further',
     onPicture: true,
     shift: true,
-    run: () => mover.pan(dx, dy),
+    run: () => (inspecting() ? inspector.moveCrosshair(dx, dy, true) : mover.pan(dx * PAN_STEP, dy * PAN_STEP)),
   });
   return [
     { keys: [' '], label: 'Space', what: 'pause / play', run: () => togglePlaying(app) },
     { keys: ['t'], label: 'T', what: 'texture on / off', run: () => toggleTexture(app) },
     { keys: ['n'], label: 'N', what: 'next pattern', run: () => app.set({ pattern: nextPattern(app) }) },
     { keys: ['r'], label: 'R', what: 'reset the view', run: () => app.resetView() },
+    {
+      keys: ['i'],
+      label: 'I',
+      what: 'inspect mode on / off: click, tap or Enter inspects a ray',
+      run: () => inspector.toggle(),
+    },
     // As a drag of the picture in the arrow's direction would.
-    turn('arrowleft', ORBIT_STEP, 0),
-    turn('arrowright', -ORBIT_STEP, 0),
-    turn('arrowup', 0, -ORBIT_STEP),
-    turn('arrowdown', 0, ORBIT_STEP),
-    slide('arrowleft', -PAN_STEP, 0),
-    slide('arrowright', PAN_STEP, 0),
-    slide('arrowup', 0, -PAN_STEP),
-    slide('arrowdown', 0, PAN_STEP),
+    turn('arrowleft', -1, 0),
+    turn('arrowright', 1, 0),
+    turn('arrowup', 0, -1),
+    turn('arrowdown', 0, 1),
+    slide('arrowleft', -1, 0),
+    slide('arrowright', 1, 0),
+    slide('arrowup', 0, -1),
+    slide('arrowdown', 0, 1),
     {
       keys: ['+', '='],
       label: '+ −',
@@ -51,5 +70,14 @@ export function pageShortcuts(app: ControlledApp, mover: CameraMover): Shortcut[
       run: () => mover.zoom(1 / ZOOM_STEP),
     },
     { keys: ['-', '_'], label: '+ −', what: 'zoom out', onPicture: true, run: () => mover.zoom(ZOOM_STEP) },
+    {
+      keys: ['enter'],
+      label: 'Enter',
+      what: 'inspect the ray under the crosshair (inspect mode, picture focused)',
+      onPicture: true,
+      when: inspecting,
+      run: () => inspector.inspectCrosshair(),
+    },
+    { keys: ['escape'], label: 'Esc', what: 'leave inspect mode', when: inspecting, run: () => inspector.leave() },
   ];
 }

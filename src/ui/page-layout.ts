@@ -6,13 +6,15 @@
 /** Screens at least this wide and tall start with the panel open. */
 const OPEN_FROM = '(min-width: 721px) and (min-height: 561px)';
 
-export function bindPanelToggle(button: HTMLButtonElement, panel: HTMLElement): void {
+/** Binds the Settings button; returns what opens or folds the panel from elsewhere (the inspector). */
+export function bindPanelToggle(button: HTMLButtonElement, panel: HTMLElement): (open: boolean) => void {
   const show = (open: boolean) => {
     panel.hidden = !open;
     button.setAttribute('aria-expanded', String(open));
   };
   show(window.matchMedia?.(OPEN_FROM).matches ?? true);
   button.addEventListener('click', () => show(panel.hidden));
+  return show;
 }
 
 /**

@@ -15,6 +15,8 @@ export interface Shortcut {
   readonly onPicture?: boolean;
   /** With Shift held (else Shift must be up, except for keys that need it, such as +). */
   readonly shift?: boolean;
+  /** Only while this holds (a mode's keys); the key is left alone otherwise. */
+  readonly when?: () => boolean;
   run(): Promise<void> | void;
 }
 
@@ -50,6 +52,7 @@ export function bindShortcuts(
       (s) =>
         s.keys.includes(key) &&
         (onPicture || !s.onPicture) &&
+        (s.when?.() ?? true) &&
         (SHIFTED.includes(key) || Boolean(s.shift) === event.shiftKey),
     );
     if (!shortcut) return;

@@ -4,7 +4,7 @@
 // longer describes the picture. A value is quoted only when it is short plain text; anything else
 // is described, never echoed into the page.
 
-import { formatParam, PARAM_NAMES, type ParamName, type ParamWarning } from '../scene/params';
+import { formatParam, PAGE_PARAM_NAMES, PARAM_NAMES, type ParamName, type ParamWarning } from '../scene/params';
 import type { SceneState } from '../scene/state';
 import type { Notices } from './notices';
 
@@ -19,13 +19,15 @@ export type WarningSource = 'link' | 'change';
 const PLAIN = /^[\w .,+-]{1,40}$/;
 const quoted = (text: string | null): string | null => (text !== null && PLAIN.test(text) ? `"${text}"` : null);
 const isParam = (name: string): name is ParamName => (PARAM_NAMES as readonly string[]).includes(name);
+/** A parameter of the page rather than the scene (the inspector's point): named, but not followed. */
+const isPageParam = (name: string): boolean => PAGE_PARAM_NAMES.includes(name);
 
 /** The sentence a person reads for one warning. */
 export function warningText(warning: ParamWarning, source: WarningSource): string {
   const name = quoted(warning.name) ?? 'whose name cannot be shown';
   const value = quoted(warning.value) ?? 'value';
   const using = warning.using === null ? '' : `; using ${warning.using}`;
-  const subject = isParam(warning.name) ? `${warning.name} ${value}` : `parameter ${name}`;
+  const subject = isParam(warning.name) || isPageParam(warning.name) ? `${warning.name} ${value}` : `parameter ${name}`;
   const start = source === 'link' ? `The link's ${subject}` : `The ${subject}`;
   return `${start} was ignored: it ${warning.reason}${using}.`;
 }
@@ -65,8 +67,9 @@ export class StateNotices {
   private flush(): void {
     const batch = this.pending;
     this.pending = [];
-    const unknown = batch.filter(([w]) => !isParam(w.name));
+    const unknown = batch.filter(([w]) => !isParam(w.name) && !isPageParam(w.name));
     for (const [warning, source] of batch) {
+      if (isPageParam(warning.name)) this.notices.show(warningText(warning, source), { key: `param:${warning.name}` });
       if (!isParam(warning.name)) continue;
       this.track(`param:${warning.name}`, warning.name, warningText(warning, source));
     }

@@ -31,7 +31,7 @@ for (const [layout, width, height] of [
 
     it('lists them in the page', async () => {
       const keys = await app.page.$$eval('#shortcuts dt', (list) => list.map((k) => k.textContent));
-      expect(keys).toEqual(['Space', 'T', 'N', 'R', '← → ↑ ↓', 'Shift + arrows', '+ −']);
+      expect(keys).toEqual(['Space', 'T', 'N', 'R', 'I', '← → ↑ ↓', 'Shift + arrows', '+ −', 'Enter', 'Esc']);
       expect(await app.page.$eval('#keys h2', (h) => h.textContent)).toBe('Keys');
     });
 

@@ -1,0 +1,281 @@
+// The ray inspector's interface with real input, at 1280 × 800 and on a 390 × 844 phone (device
+// pixel ratio 1/4): in inspect mode a click picks a pixel while a drag still orbits; the keyboard
+// alone (I, arrows, Enter, Escape) inspects; hits and misses are said in words; the marker is a
+// DOM overlay that never reaches pixels(); Copy JSON gives inspect()'s own data; inspect=fx,fy
+// opens the panel, links carry it while open, a bad value is a notice; the animation pauses while
+// the panel is open; axe finds nothing with the panel open, and the phone keeps the picture on top.
+
+import { createRequire } from 'node:module';
+import type { Page } from 'puppeteer-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { appState, BrowserSession, type AppPage, type OpenOptions } from './support/browser-session';
+import { DESKTOP, boxOf, phone, reachable, screenshotPage, torusBox, type Box } from './support/layout';
+import { waitInPage } from './support/waits';
+
+const axePath = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
+
+let session: BrowserSession;
+beforeAll(async () => {
+  session = await BrowserSession.start();
+});
+afterAll(async () => session?.close());
+
+/** The clipboard, stubbed so that what the page writes can be read back, and axe allowed in. */
+async function prepare(page: Page): Promise<void> {
+  await page.setBypassCSP(true);
+  await page.evaluateOnNewDocument(() => {
+    const copied: string[] = [];
+    Object.defineProperty(window, 'copiedTexts', { value: copied });
+    Object.defineProperty(navigator, 'clipboard', {
+      configurable: true,
+      value: { writeText: (text: string) => Promise.resolve(void copied.push(text)) },
+    });
+  });
+}
+
+const copiedTexts = (page: Page) =>
+  page.evaluate(() => (window as unknown as { copiedTexts: string[] }).copiedTexts.slice());
+
+function openWith(query: string, options: OpenOptions): Promise<AppPage> {
+  const before = options.beforeNavigation;
+  return session.open(query, {
+    ...options,
+    beforeNavigation: async (page) => {
+      await before?.(page);
+      await prepare(page);
+    },
+  });
+}
+
+const summary = (page: Page) => page.$eval('#inspect-summary', (p) => p.textContent ?? '');
+const sectionShown = (page: Page) => page.$eval('#inspector', (s) => !(s as HTMLElement).hidden);
+
+/** Waits until the panel shows an inspection of the current state (not the prompt, not busy). */
+function waitForInspection(page: Page): Promise<void> {
+  return waitInPage(
+    page,
+    'the inspector to show an inspection',
+    () => {
+      const section = document.querySelector('#inspector')!;
+      return (
+        !(section as HTMLElement).hidden &&
+        section.getAttribute('aria-busy') === 'false' &&
+        /^Pixel \(/.test(document.querySelector('#inspect-summary')?.textContent ?? '')
+      );
+    },
+    [],
+  );
+}
+
+async function axeViolations(page: Page): Promise<string[]> {
+  await page.addScriptTag({ path: axePath });
+  return page.evaluate(async () => {
+    const axe = (
+      window as unknown as { axe: { run(): Promise<{ violations: { id: string; nodes: { target: string[] }[] }[] }> } }
+    ).axe;
+    const result = await axe.run();
+    return result.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+  });
+}
+
+/** A point on the left of the ring, in CSS pixels: a hit from the default view. */
+const onRing = (torus: Box) => ({ x: torus.x + torus.width * 0.1, y: torus.y + torus.height / 2 });
+
+describe('desktop, 1280 × 800', () => {
+  let app: AppPage;
+  let torus: Box;
+  beforeAll(async () => {
+    app = await openWith('animate=0&aa=0', DESKTOP);
+    torus = await torusBox(app.page);
+  });
+
+  it('in inspect mode a drag still orbits, and a click picks the pixel', async () => {
+    const { page } = app;
+    await page.click('#inspect');
+    expect(await page.$eval('#inspect', (b) => b.getAttribute('aria-pressed'))).toBe('true');
+    expect(await sectionShown(page)).toBe(true);
+    const eye = (await appState(page)).eye;
+    const at = onRing(torus);
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    for (let k = 1; k <= 8; k++) await page.mouse.move(at.x + 5 * k, at.y);
+    await page.mouse.up();
+    const dragged = (await appState(page)).eye;
+    expect(dragged).not.toBe(eye);
+    expect(await summary(page)).toMatch(/^Click or tap/);
+    await page.evaluate((e) => window.torusApp.set({ eye: e! }), eye);
+    await page.mouse.click(at.x, at.y);
+    await waitForInspection(page);
+    expect((await appState(page)).eye).toBe(eye);
+    expect(await summary(page)).toMatch(/the ray hits the torus at t = /);
+    const words = await page.$eval('#inspector', (s) => s.textContent ?? '');
+    expect(words).toMatch(/The three solvers agree|finds \d+ root/);
+    expect(words).toMatch(/point \(world\)/);
+    expect(words).toMatch(/decided by/);
+    expect(await page.$$eval('#inspect-plot .root', (list) => list.length)).toBeGreaterThanOrEqual(3);
+    expect(await page.$eval('#inspect-marker', (m) => (m as HTMLElement).hidden)).toBe(false);
+    await screenshotPage(page, 'inspector-desktop');
+  });
+
+  it('copies inspect() of that pixel as JSON, with a notice', async () => {
+    const { page } = app;
+    await page.click('#copy-inspection');
+    await waitInPage(
+      page,
+      'the copy notice',
+      () => /copied as JSON/.test(document.querySelector('#notices')!.textContent),
+      [],
+    );
+    const [text] = await copiedTexts(page);
+    const same = await page.evaluate(async (copied) => {
+      const parsed = JSON.parse(copied ?? '{}') as { pixel: [number, number] };
+      const direct = await window.torusApp.inspect(parsed.pixel[0], parsed.pixel[1]);
+      return JSON.stringify(direct, null, 2) === copied;
+    }, text);
+    expect(same).toBe(true);
+  });
+
+  it('keeps the marker out of pixels(): the picture is the same with the panel open and closed', async () => {
+    const { page } = app;
+    const open = await page.evaluate(async () => Array.from((await window.torusApp.pixels()).data).join());
+    await page.keyboard.press('Escape');
+    expect(await sectionShown(page)).toBe(false);
+    expect(await page.$eval('#inspect-marker', (m) => (m as HTMLElement).hidden)).toBe(true);
+    const closed = await page.evaluate(async () => Array.from((await window.torusApp.pixels()).data).join());
+    expect(open === closed).toBe(true);
+  });
+
+  it('works with the keyboard alone: I, arrows, Enter, then Escape', async () => {
+    const { page } = app;
+    await page.focus('#view');
+    await page.keyboard.press('i');
+    expect(await sectionShown(page)).toBe(true);
+    expect(await page.$eval('#inspect-crosshair', (c) => (c as HTMLElement).hidden)).toBe(false);
+    // The crosshair starts at the centre, in the hole: a miss, said in words.
+    await page.keyboard.press('Enter');
+    await waitForInspection(page);
+    expect(await summary(page)).toMatch(/The ray misses: F\(t\) has no real root/);
+    const canvas = await boxOf(page, '#view');
+    const steps = Math.round((canvas.x + canvas.width / 2 - onRing(torus).x) / 20);
+    const eye = (await appState(page)).eye;
+    await page.keyboard.down('Shift');
+    for (let k = 0; k < steps; k++) await page.keyboard.press('ArrowLeft');
+    await page.keyboard.up('Shift');
+    await page.keyboard.press('ArrowUp');
+    expect((await appState(page)).eye, 'arrows move the crosshair, not the camera').toBe(eye);
+    await page.keyboard.press('Enter');
+    await waitForInspection(page);
+    expect(await summary(page)).toMatch(/the ray hits the torus/);
+    await page.keyboard.press('Escape');
+    expect(await sectionShown(page)).toBe(false);
+    expect(await page.$eval('#inspect', (b) => b.getAttribute('aria-pressed'))).toBe('false');
+    await page.keyboard.press('ArrowLeft');
+    expect((await appState(page)).eye, 'outside the mode the arrows orbit').not.toBe(eye);
+  });
+
+  it('says why a ray outside the bound misses', async () => {
+    const { page } = app;
+    await page.click('#inspect');
+    const canvas = await boxOf(page, '#view');
+    await page.mouse.click(canvas.x + 6, canvas.y + 6);
+    await waitForInspection(page);
+    expect(await summary(page)).toMatch(/outside the sphere that bounds the torus/);
+    expect(await page.$eval('.inspect-figure', (f) => (f as HTMLElement).hidden)).toBe(true);
+    expect(await axeViolations(page)).toEqual([]);
+    await page.click('#close-inspector');
+    expect(app.problems).toEqual([]);
+  });
+});
+
+describe('links and the animation', () => {
+  it('inspect=0.5,0.5 opens the inspector; Copy link and the address carry it until it closes', async () => {
+    const app = await openWith('animate=0&aa=0&size=160x120&inspect=0.5,0.5', { width: 900, height: 600 });
+    const { page } = app;
+    await waitForInspection(page);
+    expect(await summary(page)).toMatch(/^Pixel \(80, 60\) of 160 × 120/);
+    await waitInPage(page, 'the address to carry inspect=', () => /inspect=0\.5%2C0\.5/.test(location.search), []);
+    await page.click('#copy-link');
+    await waitInPage(
+      page,
+      'the link notice',
+      () => /Link copied/.test(document.querySelector('#notices')!.textContent),
+      [],
+    );
+    expect((await copiedTexts(page)).at(-1)).toMatch(/inspect=0\.5%2C0\.5/);
+    expect(Object.keys(await appState(page))).not.toContain('inspect');
+    await page.keyboard.press('Escape');
+    await waitInPage(page, 'the address to drop inspect=', () => !location.search.includes('inspect'), []);
+    expect(app.problems).toEqual([]);
+    await page.close();
+  });
+
+  it('a bad inspect= value is named in a notice, and the app goes on', async () => {
+    const app = await openWith('animate=0&aa=0&size=160x120&inspect=2,x', { width: 900, height: 600 });
+    const { page } = app;
+    await waitInPage(
+      page,
+      'the notice naming inspect',
+      () => /inspect "2,x" was ignored/.test(document.querySelector('#notices')!.textContent),
+      [],
+    );
+    expect(await page.$eval('#notices', (n) => n.textContent)).not.toMatch(/no parameter of this page/);
+    expect(await sectionShown(page)).toBe(false);
+    expect(await page.evaluate(() => window.torusApp.frame())).toBeGreaterThan(0);
+    expect(app.problems).toEqual([]);
+    await page.close();
+  });
+
+  it('pauses the animation while open and resumes it after; Play while open leaves the mode', async () => {
+    const app = await openWith('animate=1&aa=0&size=160x120', { width: 900, height: 600 });
+    const { page } = app;
+    expect((await appState(page)).animate).toBe('1');
+    await page.click('#inspect');
+    await waitInPage(page, 'the animation to pause', () => window.torusApp.state().animate === '0', []);
+    expect(await page.$eval('#pause', (b) => b.textContent)).toBe('Play');
+    await page.click('#inspect');
+    await waitInPage(page, 'the animation to resume', () => window.torusApp.state().animate === '1', []);
+    await page.click('#inspect');
+    await waitInPage(page, 'the animation to pause again', () => window.torusApp.state().animate === '0', []);
+    await page.click('#pause');
+    expect(await sectionShown(page)).toBe(false);
+    expect((await appState(page)).animate).toBe('1');
+    expect(app.problems).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('phone, 390 × 844', () => {
+  it('keeps the picture on top and the inspector and video controls reachable; axe finds nothing', async () => {
+    const app = await openWith('animate=0&aa=0', phone());
+    const { page } = app;
+    const tapAt = async (x: number, y: number) => page.touchscreen.tap(x, y);
+    const button = await boxOf(page, '#inspect');
+    await tapAt(button.x + button.width / 2, button.y + button.height / 2);
+    expect(await sectionShown(page)).toBe(true);
+    await waitInPage(
+      page,
+      'the picture to end above the panel',
+      () =>
+        document.querySelector('#view')!.getBoundingClientRect().bottom <=
+        document.querySelector('#panel')!.getBoundingClientRect().top + 0.5,
+      [],
+    );
+    const canvas = await boxOf(page, '#view');
+    const at = onRing(await torusBox(page));
+    await tapAt(at.x, at.y);
+    await waitForInspection(page);
+    expect(canvas.y).toBeLessThanOrEqual(160);
+    expect(await page.evaluate(() => document.documentElement.scrollHeight)).toBeLessThanOrEqual(844);
+    await page.$eval('#inspector', (s) => s.scrollIntoView({ block: 'start' }));
+    await screenshotPage(page, 'inspector-phone');
+    expect(await reachable(page, '#inspector-heading')).toBe(true);
+    expect(await reachable(page, '#inspect')).toBe(true);
+    await page.$eval('#copy-inspection', (b) => b.scrollIntoView({ block: 'center' }));
+    expect(await reachable(page, '#copy-inspection')).toBe(true);
+    await page.$eval('#save-video', (b) => b.scrollIntoView({ block: 'center' }));
+    expect(await reachable(page, '#save-video')).toBe(true);
+    expect(await axeViolations(page)).toEqual([]);
+    expect(app.problems).toEqual([]);
+    await page.close();
+  });
+});
