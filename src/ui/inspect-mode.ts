@@ -203,6 +203,6 @@ export class InspectMode {
     };
     at(marker, this.on ? this.point : null);
     const keyboard = this.on && document.activeElement === canvas;
-    at(crosshair, keyboard ? fractionOf(this.crosshair(), canvas.width, canvas.height) : null);
+    at(crosshair, keyboard ? (this.crosshairPoint ?? this.point ?? [0.5, 0.5]) : null);
   }
 }
