@@ -28,7 +28,7 @@ import { StateNotices, type WarningSource } from './ui/state-notices';
 import { bindCopyLink, bindUrlSync } from './ui/url-sync';
 import { bindVideoControls } from './ui/video-controls';
 
-function element<T extends HTMLElement>(selector: string): T {
+function element<T extends Element>(selector: string): T {
   const found = document.querySelector<T>(selector);
   if (!found) throw new Error(`index.html has no ${selector}`);
   return found;
@@ -120,7 +120,7 @@ const inspectorPanel = new InspectorPanel(
   {
     section: element<HTMLElement>('#inspector'),
     summary: element<HTMLElement>('#inspect-summary'),
-    plot: element<HTMLElement>('#inspect-plot') as unknown as SVGSVGElement,
+    plot: element<SVGSVGElement>('#inspect-plot'),
     roots: element<HTMLElement>('#inspect-roots'),
     details: element<HTMLElement>('#inspect-details'),
     copy: element<HTMLButtonElement>('#copy-inspection'),

@@ -110,6 +110,8 @@ export class InspectMode {
     this.point = null;
     this.crosshairPoint = null;
     this.latest += 1;
+    // Focus inside the closing section (its Close button) goes back to the button that opened it.
+    if (this.elements.section.contains(document.activeElement)) this.elements.button.focus();
     this.elements.section.hidden = true;
     this.elements.section.removeAttribute('aria-busy');
     this.elements.button.setAttribute('aria-pressed', 'false');

@@ -265,6 +265,10 @@ describe('phone, 390 × 844', () => {
     await tapAt(at.x, at.y);
     await waitForInspection(page);
     expect(canvas.y).toBeLessThanOrEqual(160);
+    const tops = await page.$$eval('.toolbar button, .toolbar select', (list) =>
+      list.map((el) => Math.round(el.getBoundingClientRect().top)),
+    );
+    expect(new Set(tops).size, 'the toolbar stays two rows with Inspect in it').toBe(2);
     expect(await page.evaluate(() => document.documentElement.scrollHeight)).toBeLessThanOrEqual(844);
     await page.$eval('#inspector', (s) => s.scrollIntoView({ block: 'start' }));
     await screenshotPage(page, 'inspector-phone');
