@@ -51,7 +51,7 @@ export class InspectMode {
     private readonly report: (error: unknown) => void,
   ) {
     const { button, canvas } = elements;
-    button.addEventListener('click', () => void this.toggle());
+    button.addEventListener('click', () => void this.toggle().catch(report));
     app.subscribe((state) => {
       if (!this.on) return;
       // Play while inspecting: the inspector describes a still picture, so it steps aside.
