@@ -15,7 +15,7 @@ import { FocusOrigin } from './ui/focus-origin';
 import { FrameStats } from './ui/frame-stats';
 import { INSPECT_PARAM, parseFraction, withFraction, type Fraction } from './ui/inspect-link';
 import { InspectMode } from './ui/inspect-mode';
-import { InspectorPanel } from './ui/inspector-panel';
+import { lazyInspectorView } from './ui/inspector-view';
 import { bindImageInput } from './ui/image-input';
 import { pageShortcuts } from './ui/key-map';
 import { Notices } from './ui/notices';
@@ -116,7 +116,7 @@ bindControls(
 const showPanel = bindPanelToggle(element<HTMLButtonElement>('#settings-toggle'), element<HTMLElement>('#panel'));
 buildSettingsPanel(element<HTMLElement>('#settings-body'), app, report);
 
-const inspectorPanel = new InspectorPanel(
+const inspectorPanel = lazyInspectorView(
   {
     section: element<HTMLElement>('#inspector'),
     summary: element<HTMLElement>('#inspect-summary'),
@@ -127,6 +127,7 @@ const inspectorPanel = new InspectorPanel(
     json: element<HTMLTextAreaElement>('#inspection-json'),
   },
   notices,
+  report,
 );
 const inspector = new InspectMode(
   app,

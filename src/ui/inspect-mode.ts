@@ -8,7 +8,7 @@
 import type { RayInspection } from '../app/ray-inspection';
 import type { SceneState } from '../scene/state';
 import { fractionOf, pixelAt, type Fraction } from './inspect-link';
-import type { InspectorPanel } from './inspector-panel';
+import type { InspectorView } from './inspector-view';
 
 export interface InspectedApp {
   getState(): SceneState;
@@ -47,7 +47,7 @@ export class InspectMode {
   constructor(
     private readonly app: InspectedApp,
     private readonly elements: InspectModeElements,
-    private readonly panel: InspectorPanel,
+    private readonly panel: InspectorView,
     private readonly report: (error: unknown) => void,
   ) {
     const { button, canvas } = elements;
