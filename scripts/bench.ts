@@ -130,8 +130,18 @@ async function measureAnimation(session: BrowserSession, deviceScaleFactor: numb
   const result = await app.page.evaluate(async (seconds) => {
     const t = window.torusApp;
     const canvas = document.querySelector('canvas');
-    // Let the controller settle, then count.
-    await new Promise((done) => setTimeout(done, 2000));
+    // Let the controller settle (its quality unchanged over 8 frames, at most 20 s), then count.
+    const settling = performance.now();
+    let last = JSON.stringify(t.debug.loopQuality());
+    let since = t.debug.frameCount();
+    while (performance.now() - settling < 20_000) {
+      await new Promise((done) => requestAnimationFrame(done));
+      const now = JSON.stringify(t.debug.loopQuality());
+      if (now !== last) {
+        last = now;
+        since = t.debug.frameCount();
+      } else if (t.debug.frameCount() - since >= 8) break;
+    }
     const start = t.debug.frameCount();
     const started = performance.now();
     await new Promise((done) => setTimeout(done, seconds * 1000));
