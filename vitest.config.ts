@@ -1,8 +1,9 @@
 import { defineConfig } from 'vitest/config';
 
 // Two projects: fast unit tests of the maths and host logic, and browser tests that drive the
-// production build in headless Chromium (one file at a time: SwiftShader uses every core). After a
-// run, each browser file's time is printed against its budget in docs/testing.md.
+// production build in headless Chromium, two files at a time: a browser test spends much of its
+// time waiting on the page, the GPU process or a browser's start, which the other file's drawing
+// fills. After a run, each browser file's time is printed against its budget in docs/testing.md.
 export default defineConfig({
   test: {
     reporters: ['default', './tests/support/budget-reporter.ts'],
@@ -19,7 +20,7 @@ export default defineConfig({
           name: 'browser',
           include: ['tests/browser/**/*.test.ts'],
           environment: 'node',
-          fileParallelism: false,
+          maxWorkers: 2,
           testTimeout: 300_000,
           hookTimeout: 300_000,
         },
