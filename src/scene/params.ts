@@ -167,8 +167,6 @@ export interface ParamWarning {
 export interface ApplyResult {
   readonly state: SceneState;
   readonly warnings: ParamWarning[];
-  /** Names whose values were accepted. */
-  readonly applied: ParamName[];
 }
 
 function isParamName(name: string): name is ParamName {
@@ -203,7 +201,6 @@ export function paramWarning(name: string, value: string | null, reason: string,
  */
 export function applyParams(base: SceneState, input: Iterable<readonly [string, unknown]>): ApplyResult {
   const warnings: ParamWarning[] = [];
-  const applied: ParamName[] = [];
   const next: Record<string, unknown> = { ...base };
   const seen = new Set<string>();
   for (const [name, raw] of input) {
@@ -221,10 +218,9 @@ export function applyParams(base: SceneState, input: Iterable<readonly [string, 
       continue;
     }
     next[PARAMS[name].key] = parsed.value;
-    applied.push(name);
   }
   const state = next as unknown as SceneState;
-  return { state: enforceInvariants(state, base, warnings), warnings, applied };
+  return { state: enforceInvariants(state, base, warnings), warnings };
 }
 
 function enforceInvariants(state: SceneState, base: SceneState, warnings: ParamWarning[]): SceneState {

@@ -16,9 +16,9 @@ function differences(table: string, app: readonly string[], oracle: readonly str
   ];
 }
 
-/** Whether the app takes `value` for `name`, as a URL would carry it. */
+/** Whether the app takes `value` for `name`, as a URL would carry it: it says nothing against it. */
 const accepts = (name: string, value: string): boolean =>
-  applyParams(DEFAULT_STATE, [[name, value]]).applied.length === 1;
+  applyParams(DEFAULT_STATE, [[name, value]]).warnings.length === 0;
 
 const APP_CHOICES: Record<string, readonly string[]> = {
   view: VIEWS,

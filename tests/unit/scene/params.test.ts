@@ -37,7 +37,7 @@ function randomState(random: Random): SceneState {
 
 describe('parseQuery', () => {
   it('gives the defaults for an empty query', () => {
-    expect(parseQuery('')).toEqual({ state: DEFAULT_STATE, warnings: [], applied: [] });
+    expect(parseQuery('')).toEqual({ state: DEFAULT_STATE, warnings: [] });
   });
 
   it('round-trips 500 random valid states through the query string exactly', () => {
