@@ -6,7 +6,7 @@ import { TorusApp } from './app/torus-app';
 import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
 import { parseQuery } from './scene/params';
-import { BUILT_IN_PATTERNS, DEFAULT_STATE } from './scene/state';
+import { DEFAULT_STATE } from './scene/state';
 import { bindGlideSwitch, CameraMover } from './ui/camera-mover';
 import { bindControls } from './ui/controls';
 import { bindExport, fillExportSizes } from './ui/export-controls';
@@ -45,16 +45,12 @@ const defaults = { ...DEFAULT_STATE, animate: !prefersStill, stats: !navigator.w
 const parsed = parseQuery(window.location.search, defaults);
 for (const warning of parsed.warnings) console.warn(warning.message);
 
-let stateNotices: StateNotices | null = null;
-const app = new TorusApp(
-  canvas,
-  (message, about) => (about && stateNotices ? stateNotices.about(message, about) : report(message)),
-  parsed.state,
-);
-stateNotices = new StateNotices(notices, app);
+const app = new TorusApp(canvas, parsed.state);
+const stateNotices = new StateNotices(notices, app);
+app.on('notice', ({ message, about }) => (about ? stateNotices.about(message, about) : report(message)));
 let source: WarningSource = 'link';
 for (const warning of parsed.warnings) stateNotices.warn(warning, source);
-app.onWarning = (warning) => stateNotices.warn(warning, source);
+app.on('warning', ({ warning }) => stateNotices.warn(warning, source));
 
 const exportSize = element<HTMLSelectElement>('#export-size');
 fillExportSizes(exportSize, app.maxImageSize);
@@ -75,18 +71,18 @@ const ready = app.start().then(
 );
 ready.catch(() => undefined);
 window.torusApp = createTorusApi(app, ready);
-app.onFatal = (message) => {
+app.on('fatal', ({ message }) => {
   console.error(message);
   showFatalError(fatalPanel, canvas, message);
-};
+});
 
 const frameStats = new FrameStats(new Readout(element<HTMLElement>('#frame-stats')));
-app.onFrame = (milliseconds, gpu, scale) => {
+app.on('frame', ({ milliseconds, gpu, scale }) => {
   frameStats.note({ scale: `${Math.round(scale * 100)} %` });
   frameStats.record(milliseconds, gpu);
-};
+});
 frameStats.show(parsed.state.stats);
-app.subscribe((state) => frameStats.show(state.stats));
+app.on('state', ({ state }) => frameStats.show(state.stats));
 
 bindControls(
   app,
@@ -113,12 +109,7 @@ element<HTMLButtonElement>('#add-image').addEventListener('click', () => imageFi
 bindImageInput(imageFile, document.body, app, report);
 
 bindUrlSync(app);
-const builtIn: readonly string[] = BUILT_IN_PATTERNS;
-bindCopyLink(element<HTMLButtonElement>('#copy-link'), element<HTMLInputElement>('#link-field'), notices, {
-  urlQuery: () => app.urlQuery(),
-  subscribe: (listener) => app.subscribe(listener),
-  showsOwnImage: () => !builtIn.includes(app.getState().pattern),
-});
+bindCopyLink(element<HTMLButtonElement>('#copy-link'), element<HTMLInputElement>('#link-field'), notices, app);
 bindExport(
   canvas,
   {

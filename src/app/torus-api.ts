@@ -5,6 +5,7 @@ import type { Pixels } from '../gpu/canvas-readback';
 import type { ShaderPart } from '../gpu/shader-source';
 import type { SolverBenchResult } from '../gpu/solver-bench';
 import { frameValues } from '../scene/frame-values';
+import { formatState } from '../scene/params';
 import { shaderVariant } from '../scene/shader-variant';
 import type { Solver } from '../scene/state';
 import type { RayInspection } from './ray-inspection';
@@ -75,7 +76,7 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
       await ready;
       return app.pixels();
     },
-    state: () => app.describe(),
+    state: () => formatState(app.stillState({ explicitEye: true })),
     async inspect(x, y) {
       await ready;
       return app.inspect(x, y);

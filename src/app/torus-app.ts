@@ -1,21 +1,15 @@
 // The running app: owns the scene state, the render-on-demand loop and the GPU scene, and
 // implements what window.torusApp and the controls offer. Knows nothing of the DOM controls; they
-// talk to it through `set`, the camera and image methods, and `subscribe`.
+// talk to it through `set`, the camera and image methods, and hear of it through `on` (app-events.ts).
 
 import type { Pixels } from '../gpu/canvas-readback';
 import type { Vec3 } from '../math/vec3';
 import { framePlan, resolveEye, type FramePlan } from '../scene/frame-values';
-import {
-  applyParams,
-  formatQuery,
-  formatState,
-  type ParamInput,
-  type ParamName,
-  type ParamWarning,
-} from '../scene/params';
+import { applyParams, type ParamInput, type ParamWarning } from '../scene/params';
 import { shaderVariant, variantKey, withoutAntialiasing } from '../scene/shader-variant';
 import { DEFAULT_STATE, MAX_CANVAS_SIZE, foldPose, type SceneState } from '../scene/state';
 import { AnimationClock } from './animation-clock';
+import { EventHub, type AppEventKind, type AppEventOf, type AppEvents, type Unsubscribe } from './app-events';
 import { CanvasSizer } from './canvas-sizer';
 import { GpuSession, type FrameResult, type OffscreenTarget } from '../gpu/gpu-session';
 import { FrameLoop } from './frame-loop';
@@ -37,13 +31,13 @@ function speedsChanged(a: SceneState, b: SceneState): boolean {
   return a.spinSpeed !== b.spinSpeed || a.tiltSpeed !== b.tiltSpeed || a.lightSpeed !== b.lightSpeed;
 }
 
-export class TorusApp {
+export class TorusApp implements AppEvents {
   private gpu: GpuSession | null = null;
   private texture: GPUTexture | null = null;
   private textureRequest = 0;
   private sizer: CanvasSizer | null = null;
   private readonly clock = new AnimationClock();
-  private readonly listeners = new Set<(state: SceneState) => void>();
+  private readonly events = new EventHub();
   private submittedFrames = 0;
   private lastLoopQuality: LoopQuality = FULL_QUALITY;
   private readonly loop = new FrameLoop(
@@ -56,7 +50,8 @@ export class TorusApp {
       drawLoopFrame: async (quality) => {
         const frame = await this.render({ readPixels: false, asked: false, quality });
         this.lastLoopQuality = frame.quality;
-        this.onFrame?.(frame.milliseconds, frame.gpu, frame.quality.scale);
+        const { milliseconds, gpu } = frame;
+        this.events.emit({ kind: 'frame', milliseconds, gpu, scale: frame.quality.scale });
         return frame.full;
       },
     },
@@ -65,19 +60,15 @@ export class TorusApp {
   /** Pending while a lost device is being replaced. */
   private recovery: Promise<void> | null = null;
   readonly patterns = new PatternLibrary();
-  /** Told when the GPU is gone for good (no adapter or device after a loss). */
-  onFatal: ((message: string) => void) | null = null;
-  /** Told of every frame the animation loop draws: milliseconds (GPU time if `gpu`) and its render scale. */
-  onFrame: ((milliseconds: number, gpu: boolean, scale: number) => void) | null = null;
-  /** Told of every value that was not used (after the console). */
-  onWarning: ((warning: ParamWarning) => void) | null = null;
 
-  /** `notify` hears non-fatal news; `about` names the parameter it concerns, if one. */
   constructor(
     private readonly canvas: HTMLCanvasElement,
-    private readonly notify: (message: string, about?: ParamName) => void,
     private state: SceneState,
   ) {}
+
+  on<K extends AppEventKind>(kind: K, listener: (event: AppEventOf<K>) => void): Unsubscribe {
+    return this.events.on(kind, listener);
+  }
 
   /** Acquires the GPU, builds every resource and draws the first frame. */
   async start(): Promise<void> {
@@ -140,13 +131,14 @@ export class TorusApp {
         this.gpu = gpu;
         await this.showPattern(this.state.pattern);
         this.prepareCanvasTargets();
-        this.notify('The GPU was reset; the picture has been restored.');
+        this.events.emit({ kind: 'notice', message: 'The GPU was reset; the picture has been restored.' });
         this.requestRender();
         this.prepareLoopPipelines();
         return;
       } catch (error) {
         if (attempt === attempts) {
-          this.onFatal?.(`The GPU was lost and could not be recovered: ${(error as Error).message}`);
+          const message = `The GPU was lost and could not be recovered: ${(error as Error).message}`;
+          this.events.emit({ kind: 'fatal', message });
           return;
         }
         await new Promise((resolve) => setTimeout(resolve, 200 * attempt));
@@ -162,10 +154,6 @@ export class TorusApp {
 
   getState(): SceneState {
     return this.state;
-  }
-
-  subscribe(listener: (state: SceneState) => void): void {
-    this.listeners.add(listener);
   }
 
   /** The quality the animation loop drew its last frame at. */
@@ -193,15 +181,13 @@ export class TorusApp {
     return resolveEye(this.state, this.aspect());
   }
 
-  /** The state with the pose at this moment folded in and the camera made explicit. */
-  describe(): Record<string, string> {
+  /**
+   * This moment's picture as a state that stands still: the pose of this moment folded in. A fitted
+   * camera stays fitted (a link refits it on another screen) unless `explicitEye` fixes it as shown.
+   */
+  stillState(options: { explicitEye?: boolean } = {}): SceneState {
     const folded = this.foldPose(this.state);
-    return formatState({ ...folded, eye: resolveEye(folded, this.aspect()) });
-  }
-
-  /** The query string of this moment's picture (a fitted camera stays fitted). */
-  urlQuery(): string {
-    return formatQuery(this.foldPose(this.state));
+    return options.explicitEye ? { ...folded, eye: resolveEye(folded, this.aspect()) } : folded;
   }
 
   /** Applies URL-style parameters as if the user had changed them; resolves once in effect. */
@@ -386,7 +372,7 @@ export class TorusApp {
 
   private warn(warning: ParamWarning): void {
     console.warn(warning.message);
-    this.onWarning?.(warning);
+    this.events.emit({ kind: 'warning', warning });
   }
 
   /** The contract's 4096, or the device's texture limit where that is lower. */
@@ -395,7 +381,7 @@ export class TorusApp {
   }
 
   private announce(state: SceneState): void {
-    for (const listener of this.listeners) listener(state);
+    this.events.emit({ kind: 'state', state });
   }
 
   private foldPose(state: SceneState): SceneState {
@@ -415,17 +401,13 @@ export class TorusApp {
       const image = await this.patterns.texture(gpu.uploader, name);
       if (image.downscaledFrom) {
         const { width, height } = image.downscaledFrom;
-        this.notify(
-          `The image was ${width}×${height}, larger than this GPU allows (${gpu.maxTextureSize}); it was scaled down to fit.`,
-          'pattern',
-        );
+        const message = `The image was ${width}×${height}, larger than this GPU allows (${gpu.maxTextureSize}); it was scaled down to fit.`;
+        this.events.emit({ kind: 'notice', message, about: 'pattern' });
       }
       texture = image.texture;
     } catch (error) {
-      this.notify(
-        `The ${name} pattern could not be loaded (${(error as Error).message}); showing a placeholder.`,
-        'pattern',
-      );
+      const message = `The ${name} pattern could not be loaded (${(error as Error).message}); showing a placeholder.`;
+      this.events.emit({ kind: 'notice', message, about: 'pattern' });
     }
     if (request !== this.textureRequest) return;
     gpu.renderer.prepareTexture(texture, this.state.filter);

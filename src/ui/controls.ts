@@ -2,14 +2,14 @@
 // its state; no GPU calls here. The Texture button's label never changes, `aria-pressed` does; the
 // menu always shows a pattern the app has; Reset view is disabled while the view is the default.
 
+import type { AppEvents } from '../app/app-events';
 import type { Pattern } from '../app/pattern-library';
 import { DEFAULT_STATE, type SceneState } from '../scene/state';
 import { fillOptions } from './select-options';
 
-export interface ControlledApp {
+export interface ControlledApp extends AppEvents {
   getState(): SceneState;
   set(params: Record<string, string>): Promise<void>;
-  subscribe(listener: (state: SceneState) => void): void;
   resetView(): Promise<void>;
   readonly patterns: { list(): readonly Pattern[] };
 }
@@ -66,6 +66,6 @@ export function bindControls(app: ControlledApp, elements: ControlElements, repo
   texture.addEventListener('click', () => void toggleTexture(app).catch(report));
   pause.addEventListener('click', () => void togglePlaying(app).catch(report));
   reset.addEventListener('click', () => void app.resetView().catch(report));
-  app.subscribe(reflect);
+  app.on('state', ({ state }) => reflect(state));
   reflect(app.getState());
 }

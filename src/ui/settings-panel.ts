@@ -3,6 +3,7 @@
 // nothing in the current state. Every slider move goes to the app at once (the frame loop decides
 // when to draw), so no move waits for a frame and none can be overwritten. No GPU calls here.
 
+import type { AppEvents } from '../app/app-events';
 import type { Vec3 } from '../math/vec3';
 import type { SceneState } from '../scene/state';
 import { fillOptions } from './select-options';
@@ -11,11 +12,10 @@ import type { ChoiceSetting, ParamValues, RangeSetting, Setting } from './settin
 import type { SwitchSetting, WriteContext } from './settings-spec';
 import { STEPS, sliderPosition, sliderValue } from './slider-scale';
 
-export interface SettingsApp {
+export interface SettingsApp extends AppEvents {
   getState(): SceneState;
   currentEye(): Vec3;
   set(params: ParamValues): Promise<void>;
-  subscribe(listener: (state: SceneState) => void): void;
 }
 
 type Reflect = (state: SceneState) => void;
@@ -151,6 +151,6 @@ export function buildSettingsPanel(container: HTMLElement, app: SettingsApp, rep
     container.append(fieldset);
   }
   const reflectAll = (state: SceneState) => reflections.forEach((reflect) => reflect(state));
-  app.subscribe(reflectAll);
+  app.on('state', ({ state }) => reflectAll(state));
   reflectAll(app.getState());
 }

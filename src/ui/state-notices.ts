@@ -4,13 +4,13 @@
 // longer describes the picture. A value is quoted only when it is short plain text; anything else
 // is described, never echoed into the page.
 
+import type { AppEvents } from '../app/app-events';
 import { formatParam, PARAM_NAMES, type ParamName, type ParamWarning } from '../scene/params';
 import type { SceneState } from '../scene/state';
 import type { Notices } from './notices';
 
-export interface NoticedApp {
+export interface NoticedApp extends AppEvents {
   getState(): SceneState;
-  subscribe(listener: (state: SceneState) => void): void;
 }
 
 /** Where a warning came from: the page's address, or a later change. */
@@ -45,7 +45,7 @@ export class StateNotices {
     private readonly notices: Notices,
     private readonly app: NoticedApp,
   ) {
-    app.subscribe((state) => this.follow(state));
+    app.on('state', ({ state }) => this.follow(state));
   }
 
   /**

@@ -2,28 +2,43 @@
 // fill up) a moment after the state changes, and "Copy link" copies this moment's picture. Its
 // notice lasts until the picture changes (the link no longer shows it) or a few seconds pass.
 
+import type { AppEvents } from '../app/app-events';
+import { formatQuery } from '../scene/params';
+import { BUILT_IN_PATTERNS, type SceneState } from '../scene/state';
 import type { Notices } from './notices';
 
-export interface LinkedApp {
-  urlQuery(): string;
-  subscribe(listener: () => void): void;
+export interface LinkedApp extends AppEvents {
+  /** This moment's picture as a state that stands still (a fitted camera stays fitted). */
+  stillState(): SceneState;
 }
 
-export interface CopiedApp extends LinkedApp {
-  /** The pattern shown is one of the user's own images, which a link cannot carry. */
-  showsOwnImage(): boolean;
+/** The page an address is made for: `window.location`'s origin and path. */
+export interface PagePlace {
+  readonly origin: string;
+  readonly pathname: string;
 }
 
 const DELAY_MS = 200;
+const BUILT_IN: readonly string[] = BUILT_IN_PATTERNS;
+
+/** The address of `state`'s picture on `page`: only the parameters that differ from the defaults. */
+export function stateLink(page: PagePlace, state: SceneState): string {
+  const query = formatQuery(state);
+  return `${page.origin}${page.pathname}${query ? `?${query}` : ''}`;
+}
+
+/** The pattern is one of the user's own images, which a link cannot carry. */
+export function showsOwnImage(state: SceneState): boolean {
+  return !BUILT_IN.includes(state.pattern);
+}
 
 export function currentLink(app: LinkedApp): string {
-  const query = app.urlQuery();
-  return `${window.location.origin}${window.location.pathname}${query ? `?${query}` : ''}`;
+  return stateLink(window.location, app.stillState());
 }
 
 export function bindUrlSync(app: LinkedApp): void {
   let timer: ReturnType<typeof setTimeout> | null = null;
-  app.subscribe(() => {
+  app.on('state', () => {
     if (timer !== null) return;
     timer = setTimeout(() => {
       timer = null;
@@ -38,10 +53,10 @@ export function bindCopyLink(
   button: HTMLButtonElement,
   field: HTMLInputElement,
   notices: Notices,
-  app: CopiedApp,
+  app: LinkedApp,
 ): void {
   let copied: string | null = null;
-  app.subscribe(() => {
+  app.on('state', () => {
     if (copied !== null && currentLink(app) !== copied) {
       notices.clear('link');
       field.hidden = true;
@@ -51,7 +66,7 @@ export function bindCopyLink(
   const copy = async (): Promise<void> => {
     const link = currentLink(app);
     history.replaceState(history.state, '', link);
-    const own = app.showsOwnImage()
+    const own = showsOwnImage(app.stillState())
       ? ' Your own image stays on this device: the link opens with a built-in pattern instead.'
       : '';
     try {

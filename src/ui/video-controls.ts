@@ -3,14 +3,14 @@
 // encoder; the recording itself (video-recording.ts, the recorder, the muxer) loads on the first
 // save. No GPU calls here.
 
+import type { AppEvents } from '../app/app-events';
 import type { ImageSeries } from '../app/torus-app';
 import { planTurn, type TurnFrames } from '../scene/turn-frames';
 import type { SceneState } from '../scene/state';
 
-export interface VideoApp {
+export interface VideoApp extends AppEvents {
   readonly maxImageSize: number;
   getState(): SceneState;
-  subscribe(listener: (state: SceneState) => void): void;
   imageSeries(width: number, height: number): ImageSeries;
 }
 
@@ -84,6 +84,6 @@ export function bindVideoControls(elements: VideoElements, app: VideoApp): void 
   save.addEventListener('click', () => void record());
   cancel.addEventListener('click', () => recording?.abort());
   fps.addEventListener('change', reflect);
-  app.subscribe(reflect);
+  app.on('state', () => reflect());
   reflect();
 }
