@@ -1,6 +1,6 @@
 // Lint rules of the project: typescript-eslint's type-aware recommended set, plus the rules that
 // keep the layers honest (math → scene → gpu → app → ui → main: no import runs up) and what ships
-// apart from what only tests use (src/ never imports tests/ or scripts/).
+// apart from what only tests use (src/ never imports tests/, scripts/ or tools/).
 
 import js from '@eslint/js';
 import globals from 'globals';
@@ -18,7 +18,10 @@ function importsAbove(layer) {
         group: [`../${name}/*`, `../../src/${name}/*`],
         message: `src/${layer} sits below src/${name} in the layers (math → scene → gpu → app → ui): move the shared piece down.`,
       })),
-      { group: ['**/tests/*', '**/scripts/*'], message: 'What ships never imports test or script code.' },
+      {
+        group: ['**/tests/*', '**/scripts/*', '**/tools/*'],
+        message: 'What ships never imports test, script or tool code.',
+      },
     ],
   };
 }
@@ -52,7 +55,10 @@ export default tseslint.config(
         'error',
         {
           patterns: [
-            { group: ['**/tests/*', '**/scripts/*'], message: 'What ships never imports test or script code.' },
+            {
+              group: ['**/tests/*', '**/scripts/*', '**/tools/*'],
+              message: 'What ships never imports test, script or tool code.',
+            },
           ],
         },
       ],

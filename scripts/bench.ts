@@ -10,8 +10,8 @@
 import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { BrowserSession } from '../tests/browser/support/browser-session';
-import { DIST } from '../tests/browser/support/static-server';
+import { AppBrowser } from '../tools/browser/app-browser';
+import { DIST } from '../tools/browser/static-server';
 
 const quick = process.argv.includes('--quick');
 const ROUNDS = quick ? 5 : 15;
@@ -45,7 +45,7 @@ interface FrameRow {
 }
 
 /** Peer, the seed's features, the defaults and the defaults without AA or shadows, interleaved. */
-async function measureFrames(session: BrowserSession, size: number, scene: (typeof SCENES)[number]): Promise<FrameRow> {
+async function measureFrames(session: AppBrowser, size: number, scene: (typeof SCENES)[number]): Promise<FrameRow> {
   const app = await session.open(`size=${size}x${size}&animate=0&stats=0${scene.query ? `&${scene.query}` : ''}`);
   const settings = [SEED_FEATURES, DEFAULTS, { ...DEFAULTS, aa: '0' }, { ...DEFAULTS, shadows: '0' }];
   const times = await app.page.evaluate(
@@ -83,7 +83,7 @@ async function measureFrames(session: BrowserSession, size: number, scene: (type
   };
 }
 
-async function measureSolvers(session: BrowserSession) {
+async function measureSolvers(session: AppBrowser) {
   const [width, height] = SOLVER_RAYS;
   const app = await session.open('size=256x256&animate=0&stats=0');
   const result = await app.page.evaluate(
@@ -125,7 +125,7 @@ async function measureSolvers(session: BrowserSession) {
 }
 
 /** Frames the animation loop submits over a few seconds in a 1280×800 window, and its render scale. */
-async function measureAnimation(session: BrowserSession, deviceScaleFactor: number) {
+async function measureAnimation(session: AppBrowser, deviceScaleFactor: number) {
   const app = await session.open('stats=1', { width: 1280, height: 800, deviceScaleFactor });
   const result = await app.page.evaluate(async (seconds) => {
     const t = window.torusApp;
@@ -151,7 +151,7 @@ async function measureAnimation(session: BrowserSession, deviceScaleFactor: numb
 async function measureFirstFrame(): Promise<number[]> {
   const samples: number[] = [];
   for (let k = 0; k < 3; k++) {
-    const fresh = await BrowserSession.start();
+    const fresh = await AppBrowser.start();
     try {
       const app = await fresh.open('', { waitReady: false });
       samples.push(
@@ -185,7 +185,7 @@ function productionJsGzipBytes(): { firstFrame: number; onUse: number } {
 const ratio = (a: number, b: number) => (a / b).toFixed(2);
 const share = (without: number, whole: number) => `${(100 * (1 - without / whole)).toFixed(0)} %`;
 
-const session = await BrowserSession.start();
+const session = await AppBrowser.start();
 try {
   const version = await session.browser.version();
   console.log(

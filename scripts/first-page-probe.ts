@@ -3,8 +3,8 @@
 // every requestAdapter() answer and how the start ended, then closes the browser. Prints one line
 // per launch and a summary; docs/reliability.md holds the figures it gave.
 
-import { launchChromium } from '../tests/browser/support/browser-session';
-import { startStaticServer } from '../tests/browser/support/static-server';
+import { launchChromium } from '../tools/browser/chromium';
+import { startStaticServer } from '../tools/browser/static-server';
 
 const launches = Number(process.argv[2] ?? 12);
 
