@@ -1,30 +1,29 @@
 // The running app: owns the scene state, the render-on-demand loop and the GPU scene, and
 // implements what window.torusApp and the controls offer. Knows nothing of the DOM controls; they
 // talk to it through `set`, the camera and image methods, and hear of it through `on` (app-events.ts).
+// Kept whole here: a state change and the GPU work that follows it, every task in turn with the
+// frames. Apart: one canvas frame (canvas-frame.ts), off-screen pictures (offscreen-pictures.ts),
+// the pattern on show (shown-pattern.ts) and device-loss retries (device-recovery.ts).
 
 import type { Pixels } from '../gpu/canvas-readback';
+import { GpuSession, type OffscreenTarget } from '../gpu/gpu-session';
 import type { Vec3 } from '../math/vec3';
-import { framePlan, resolveEye, type FramePlan } from '../scene/frame-values';
+import { resolveEye } from '../scene/frame-values';
 import { applyParams, type ParamInput, type ParamWarning } from '../scene/params';
 import { shaderVariant, variantKey, withoutAntialiasing } from '../scene/shader-variant';
 import { DEFAULT_STATE, MAX_CANVAS_SIZE, foldPose, type SceneState } from '../scene/state';
 import { AnimationClock } from './animation-clock';
 import { EventHub, type AppEventKind, type AppEventOf, type AppEvents, type Unsubscribe } from './app-events';
 import { CanvasSizer } from './canvas-sizer';
-import { GpuSession, type FrameResult, type OffscreenTarget } from '../gpu/gpu-session';
+import { drawCanvasFrame, type RenderedFrame } from './canvas-frame';
+import { DeviceRecovery } from './device-recovery';
 import { FrameLoop } from './frame-loop';
+import { checkPictureSize, renderPicture, type ImageSeries } from './offscreen-pictures';
 import { FULL_QUALITY, QualityController, type LoopQuality } from './quality-controller';
 import { PatternLibrary } from './pattern-library';
 import type { RayInspection } from './ray-inspection';
+import { ShownPattern } from './shown-pattern';
 import { usableState } from './usable-state';
-
-/** Pictures of one moment's settings at chosen animated times (the frames of a video). */
-export interface ImageSeries {
-  /** The picture at animated time `seconds`. */
-  renderAt(seconds: number): Promise<Pixels>;
-  /** Frees the series' GPU target once the pictures before it are done. */
-  close(): Promise<void>;
-}
 
 /** The speeds of the animated pose. */
 function speedsChanged(a: SceneState, b: SceneState): boolean {
@@ -33,8 +32,6 @@ function speedsChanged(a: SceneState, b: SceneState): boolean {
 
 export class TorusApp implements AppEvents {
   private gpu: GpuSession | null = null;
-  private texture: GPUTexture | null = null;
-  private textureRequest = 0;
   private sizer: CanvasSizer | null = null;
   private readonly clock = new AnimationClock();
   private readonly events = new EventHub();
@@ -43,7 +40,8 @@ export class TorusApp implements AppEvents {
   private readonly loop = new FrameLoop(
     {
       // A frame whose pipeline is still being built is skipped; commit() asks again once it is ready.
-      canDraw: () => this.gpu !== null && this.texture !== null && this.gpu.renderer.isReady(shaderVariant(this.state)),
+      canDraw: () =>
+        this.gpu !== null && this.shown.texture !== null && this.gpu.renderer.isReady(shaderVariant(this.state)),
       animating: () => this.state.animate && this.gpu !== null,
       // Debug views are always drawn at full quality.
       reducible: () => this.state.view === 'shaded',
@@ -57,9 +55,14 @@ export class TorusApp implements AppEvents {
     },
     new QualityController(window.devicePixelRatio || 1),
   );
-  /** Pending while a lost device is being replaced. */
-  private recovery: Promise<void> | null = null;
+  private readonly recovery = new DeviceRecovery(
+    () => this.restore(),
+    (message) => this.events.emit({ kind: 'fatal', message }),
+  );
   readonly patterns = new PatternLibrary();
+  private readonly shown = new ShownPattern(this.patterns, (message) =>
+    this.events.emit({ kind: 'notice', message, about: 'pattern' }),
+  );
 
   constructor(
     private readonly canvas: HTMLCanvasElement,
@@ -107,49 +110,30 @@ export class TorusApp implements AppEvents {
     return GpuSession.create(this.canvas, shaderVariant(this.state), (info) => this.deviceLost(info));
   }
 
-  /**
-   * A lost device (a GPU reset, a driver update, the browser reclaiming it) is replaced: a new
-   * adapter and device, every resource rebuilt, the same state and picture. Calls made meanwhile
-   * wait for it.
-   */
+  /** The lost device's resources are gone; calls wait until restore() has rebuilt them. */
   private deviceLost(info: GPUDeviceLostInfo): void {
-    console.warn(`The GPU device was lost (${info.reason || 'unknown'}: ${info.message}); rebuilding.`);
     this.gpu = null;
-    this.texture = null;
-    this.recovery = this.rebuild().finally(() => {
-      this.recovery = null;
-    });
+    this.shown.texture = null;
+    this.recovery.lost(info);
   }
 
-  private async rebuild(): Promise<void> {
-    const attempts = 3;
-    for (let attempt = 1; attempt <= attempts; attempt++) {
-      try {
-        this.patterns.forgetTextures();
-        const gpu = await this.createScene();
-        await gpu.renderer.preparePipeline(shaderVariant(this.state));
-        this.gpu = gpu;
-        await this.showPattern(this.state.pattern);
-        this.prepareCanvasTargets();
-        this.events.emit({ kind: 'notice', message: 'The GPU was reset; the picture has been restored.' });
-        this.requestRender();
-        this.prepareLoopPipelines();
-        return;
-      } catch (error) {
-        if (attempt === attempts) {
-          const message = `The GPU was lost and could not be recovered: ${(error as Error).message}`;
-          this.events.emit({ kind: 'fatal', message });
-          return;
-        }
-        await new Promise((resolve) => setTimeout(resolve, 200 * attempt));
-      }
-    }
+  /** A new adapter and device, every resource rebuilt: the same state and picture as before the loss. */
+  private async restore(): Promise<void> {
+    this.patterns.forgetTextures();
+    const gpu = await this.createScene();
+    await gpu.renderer.preparePipeline(shaderVariant(this.state));
+    this.gpu = gpu;
+    await this.showPattern(this.state.pattern);
+    this.prepareCanvasTargets();
+    this.events.emit({ kind: 'notice', message: 'The GPU was reset; the picture has been restored.' });
+    this.requestRender();
+    this.prepareLoopPipelines();
   }
 
   /** Test hook: loses the GPU device as a reset would; resolves once the app has recovered. */
   async simulateDeviceLoss(): Promise<void> {
     await this.ready().loseForTest();
-    await this.recovery;
+    await this.recovery.pending;
   }
 
   getState(): SceneState {
@@ -168,7 +152,7 @@ export class TorusApp implements AppEvents {
 
   /** No frame scheduled, no GPU task queued, no device rebuild (a change still loading may yet ask). */
   get idle(): boolean {
-    return this.loop.idle && this.recovery === null;
+    return this.loop.idle && this.recovery.pending === null;
   }
 
   /** Largest picture side the device can render (for exports). */
@@ -215,7 +199,7 @@ export class TorusApp implements AppEvents {
    * readable message (and the current texture stays) when it cannot be used at all.
    */
   async addImage(image: Blob, fileName: string): Promise<string> {
-    await this.recovery;
+    await this.recovery.pending;
     const { pattern } = await this.patterns.addImage(this.ready().uploader, image, fileName);
     // The menu lists the new pattern before the state moves to it.
     this.announce(this.state);
@@ -248,8 +232,8 @@ export class TorusApp implements AppEvents {
     return this.enqueue(async () => {
       const gpu = this.ready();
       const state = { ...this.state, eye: this.currentEye(), size: null };
-      const texture = this.texture ?? gpu.fallback;
-      return this.renderPicture(gpu, state, texture, this.clock.seconds(), width, height, onProgress);
+      const scene = { state, texture: this.shown.texture ?? gpu.fallback, seconds: this.clock.seconds() };
+      return renderPicture(gpu, scene, { width, height }, { onProgress });
     });
   }
 
@@ -258,20 +242,17 @@ export class TorusApp implements AppEvents {
    * followed) at chosen animated times, rendered off screen into one target kept until `close()`.
    */
   imageSeries(width: number, height: number): ImageSeries {
-    const limit = this.maxImageSize;
-    if (![width, height].every((side) => Number.isInteger(side) && side >= 1 && side <= limit)) {
-      throw new RangeError(`${width} × ${height} is outside what this GPU renders: 1 to ${limit} pixels a side.`);
-    }
+    checkPictureSize(width, height, this.maxImageSize);
     const owner = this.ready();
     const state = { ...this.state, eye: this.currentEye(), size: null };
-    const texture = this.texture ?? owner.fallback;
+    const texture = this.shown.texture ?? owner.fallback;
     let target: OffscreenTarget | null = null;
     return {
       renderAt: (seconds) =>
         this.enqueue(() => {
           if (this.ready() !== owner) throw new Error('The GPU was reset while the pictures were rendering.');
           target ??= owner.createOffscreenTarget(width);
-          return this.renderPicture(owner, state, texture, seconds, width, height, () => undefined, target);
+          return renderPicture(owner, { state, texture, seconds }, { width, height }, { target });
         }),
       close: () =>
         this.enqueue(() => {
@@ -280,27 +261,6 @@ export class TorusApp implements AppEvents {
           return Promise.resolve();
         }),
     };
-  }
-
-  private async renderPicture(
-    gpu: GpuSession,
-    state: SceneState,
-    texture: GPUTexture,
-    seconds: number,
-    width: number,
-    height: number,
-    onProgress: (fraction: number) => void,
-    target?: OffscreenTarget,
-  ): Promise<Pixels> {
-    await gpu.renderer.preparePipeline(shaderVariant(state));
-    const plan = framePlan(state, seconds, width, height);
-    return gpu.renderOffscreen(
-      width,
-      height,
-      (encoder, output, area) => gpu.renderer.encode(encoder, output, plan, texture, { area }),
-      onProgress,
-      target,
-    );
   }
 
   /** Everything about the ray through drawing-buffer pixel (x, y); rejects for a point off the picture. */
@@ -312,7 +272,8 @@ export class TorusApp implements AppEvents {
       const problem = pixelProblem(x, y, width, height);
       if (problem) throw new RangeError(problem);
       const gpu = this.ready();
-      return inspectPixel(gpu, this.state, this.clock.seconds(), [width, height], this.texture ?? gpu.fallback, [x, y]);
+      const texture = this.shown.texture ?? gpu.fallback;
+      return inspectPixel(gpu, this.state, this.clock.seconds(), [width, height], texture, [x, y]);
     });
   }
 
@@ -331,7 +292,7 @@ export class TorusApp implements AppEvents {
   /** GPU tasks run in turn, after any device rebuild. */
   private enqueue<T>(task: () => Promise<T>): Promise<T> {
     return this.loop.enqueue(async () => {
-      await this.recovery;
+      await this.recovery.pending;
       return task();
     });
   }
@@ -348,8 +309,8 @@ export class TorusApp implements AppEvents {
         waits.push(this.gpu.renderer.preparePipeline(shaderVariant(next)));
       }
       if (next.pattern !== previous.pattern) waits.push(this.showPattern(next.pattern));
-      else if (next.filter !== previous.filter && this.texture)
-        this.gpu.renderer.prepareTexture(this.texture, next.filter);
+      else if (next.filter !== previous.filter && this.shown.texture)
+        this.gpu.renderer.prepareTexture(this.shown.texture, next.filter);
       if (next.size?.width !== previous.size?.width || next.size?.height !== previous.size?.height) {
         this.sizer?.apply(next.size);
       }
@@ -393,29 +354,11 @@ export class TorusApp implements AppEvents {
   }
 
   private async showPattern(name: string): Promise<void> {
-    const gpu = this.gpu;
-    if (!gpu) return;
-    const request = ++this.textureRequest;
-    let texture = gpu.fallback;
-    try {
-      const image = await this.patterns.texture(gpu.uploader, name);
-      if (image.downscaledFrom) {
-        const { width, height } = image.downscaledFrom;
-        const message = `The image was ${width}×${height}, larger than this GPU allows (${gpu.maxTextureSize}); it was scaled down to fit.`;
-        this.events.emit({ kind: 'notice', message, about: 'pattern' });
-      }
-      texture = image.texture;
-    } catch (error) {
-      const message = `The ${name} pattern could not be loaded (${(error as Error).message}); showing a placeholder.`;
-      this.events.emit({ kind: 'notice', message, about: 'pattern' });
-    }
-    if (request !== this.textureRequest) return;
-    gpu.renderer.prepareTexture(texture, this.state.filter);
-    this.texture = texture;
+    if (this.gpu) await this.shown.show(this.gpu, name, () => this.state.filter);
   }
 
   private requestRender(): void {
-    if (this.gpu && this.texture) this.loop.request();
+    if (this.gpu && this.shown.texture) this.loop.request();
   }
 
   /** The canvas's targets, made when its size or the view changes rather than in a frame. */
@@ -429,34 +372,16 @@ export class TorusApp implements AppEvents {
 
   /**
    * One frame into the canvas. `asked`: through the API, always timed and at full quality, its
-   * pipelines awaited. A loop frame below full quality traces a scaled picture and defers
-   * anti-aliasing where `quality` says so (if those pipelines are ready; else it is full).
+   * pipelines awaited; frames of the animation loop are timed only for the frame-time display.
    */
   private async render(options: { readPixels: boolean; asked: boolean; quality: LoopQuality }): Promise<RenderedFrame> {
     const gpu = this.ready();
-    const full = shaderVariant(this.state);
-    if (options.asked) await gpu.renderer.preparePipeline(full);
-    const texture = this.texture;
+    if (options.asked) await gpu.renderer.preparePipeline(shaderVariant(this.state));
+    const texture = this.shown.texture;
     if (!texture) throw new Error('The renderer is not ready.');
-    const reduced = withoutAntialiasing(full);
-    const quality = options.quality.antialias || gpu.renderer.isReady(reduced) ? options.quality : FULL_QUALITY;
-    const plan = framePlan(this.state, this.clock.seconds(), this.canvas.width, this.canvas.height, quality.scale);
-    const drawn: FramePlan = quality.antialias ? plan : { ...plan, variant: reduced };
     this.submittedFrames += 1;
-    const frame = await gpu.submit(
-      (encoder, output, timestamps) => gpu.renderer.encode(encoder, output, drawn, texture, { timestamps }),
-      {
-        readPixels: options.readPixels,
-        // Frames of the animation loop are timed only for the frame-time display.
-        timed: options.asked || this.state.stats,
-      },
-    );
-    return { ...frame, quality, full: quality.scale >= 1 && variantKey(drawn.variant) === variantKey(full) };
+    const scene = { state: this.state, seconds: this.clock.seconds(), canvas: this.canvas, texture };
+    const { readPixels, quality } = options;
+    return drawCanvasFrame(gpu, scene, { readPixels, quality, timed: options.asked || this.state.stats });
   }
-}
-
-interface RenderedFrame extends FrameResult {
-  readonly quality: LoopQuality;
-  /** The picture is the full-quality one (what frame() and a fresh load draw). */
-  readonly full: boolean;
 }

@@ -14,7 +14,7 @@ import type { Pixels } from '../gpu/canvas-readback';
 import { frameEnd, frameTime, type TurnFrames } from '../scene/turn-frames';
 import { BlobFile } from './blob-file';
 import { chooseEncoder, type VideoFormat, type VideoRequest } from './video-codecs';
-import type { ImageSeries } from './torus-app';
+import type { ImageSeries } from './offscreen-pictures';
 
 export interface VideoSource {
   imageSeries(width: number, height: number): ImageSeries;

@@ -4,7 +4,7 @@
 // save. No GPU calls here.
 
 import type { AppEvents } from '../app/app-events';
-import type { ImageSeries } from '../app/torus-app';
+import type { ImageSeries } from '../app/offscreen-pictures';
 import { planTurn, type TurnFrames } from '../scene/turn-frames';
 import type { SceneState } from '../scene/state';
 
