@@ -9,16 +9,21 @@ export interface FrameTimestamps {
   readonly endIndex: number;
 }
 
-/** The timestamp writes of a frame of one pass. */
+/**
+ * The timestamp writes of one pass of a timed frame: at its start if it is the frame's `first`
+ * pass, at its end if it is the `last` (a frame of one pass is both, the default); none for a
+ * pass in between or an untimed frame.
+ */
 export function passTimestamps(
   timestamps: FrameTimestamps | undefined,
+  pass: { first?: boolean; last?: boolean } = { first: true, last: true },
 ): Pick<GPURenderPassDescriptor, 'timestampWrites'> {
-  if (!timestamps) return {};
+  if (!timestamps || !(pass.first || pass.last)) return {};
   return {
     timestampWrites: {
       querySet: timestamps.querySet,
-      beginningOfPassWriteIndex: timestamps.beginIndex,
-      endOfPassWriteIndex: timestamps.endIndex,
+      ...(pass.first ? { beginningOfPassWriteIndex: timestamps.beginIndex } : {}),
+      ...(pass.last ? { endOfPassWriteIndex: timestamps.endIndex } : {}),
     },
   };
 }

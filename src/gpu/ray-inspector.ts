@@ -9,6 +9,7 @@ import type { FrameValues } from '../scene/frame-values';
 import { overrideConstants, variantKey, type ShaderVariant } from '../scene/shader-variant';
 import type { Filter } from '../scene/state';
 import inspect from '../../shaders/inspect.wgsl?raw';
+import { keptObject } from './kept-objects';
 import {
   BINDINGS_PART,
   PICTURE_PARTS,
@@ -153,14 +154,8 @@ export class RayInspector {
 
   /** Group 0 for `texture` and `filter`, made once per pair. */
   private sharedGroup(texture: GPUTexture, filter: Filter, sampler: GPUSampler): GPUBindGroup {
-    let groups = this.groups.get(texture);
-    if (!groups) {
-      groups = new Map();
-      this.groups.set(texture, groups);
-    }
-    let group = groups.get(filter);
-    if (!group) {
-      group = this.device.createBindGroup({
+    return keptObject(this.groups, texture, filter, () =>
+      this.device.createBindGroup({
         label: `RayInspector.shared(${texture.label}, ${filter})`,
         layout: this.sharedLayout,
         entries: [
@@ -168,9 +163,7 @@ export class RayInspector {
           { binding: 1, resource: texture.createView() },
           { binding: 2, resource: sampler },
         ],
-      });
-      groups.set(filter, group);
-    }
-    return group;
+      }),
+    );
   }
 }

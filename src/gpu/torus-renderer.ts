@@ -10,7 +10,8 @@ import type { PixelRect } from '../scene/screen-bound';
 import type { ShaderVariant } from '../scene/shader-variant';
 import type { Filter } from '../scene/state';
 import { EdgePass } from './edge-pass';
-import type { FrameTimestamps } from './frame-timer';
+import { passTimestamps, type FrameTimestamps } from './frame-timer';
+import { keptObject } from './kept-objects';
 import { createPictureLayouts, type PictureLayouts } from './picture-layouts';
 import { RenderTargets, type TargetLayouts } from './render-targets';
 import { RENDER_SHADER_PARTS, assembleShader, compileShader } from './shader-source';
@@ -141,16 +142,6 @@ export class TorusRenderer {
     const distance = antialiased ? targets.antialias().distanceView : null;
     const group = this.bindGroup(pattern, plan.filter);
     const timestamps = options.timestamps;
-    const stamps = (first: boolean, last: boolean): Pick<GPURenderPassDescriptor, 'timestampWrites'> =>
-      timestamps && (first || last)
-        ? {
-            timestampWrites: {
-              querySet: timestamps.querySet,
-              ...(first ? { beginningOfPassWriteIndex: timestamps.beginIndex } : {}),
-              ...(last ? { endOfPassWriteIndex: timestamps.endIndex } : {}),
-            },
-          }
-        : {};
     const attachments = (load: boolean): GPURenderPassColorAttachment[] => {
       const [r, g, b, a] = plan.clear;
       const colour: GPURenderPassColorAttachment = load
@@ -169,7 +160,7 @@ export class TorusRenderer {
     const primary = encoder.beginRenderPass({
       label: 'TorusRenderer.primary',
       colorAttachments: attachments(false),
-      ...stamps(true, false),
+      ...passTimestamps(timestamps, { first: true }),
     });
     if (box.width > 0 && box.height > 0) {
       viewport(primary);
@@ -184,7 +175,7 @@ export class TorusRenderer {
     const refine = encoder.beginRenderPass({
       label: 'TorusRenderer.refine',
       colorAttachments: attachments(true),
-      ...stamps(false, !antialiased && !scaled),
+      ...passTimestamps(timestamps, { last: !antialiased && !scaled }),
     });
     viewport(refine);
     refine.setPipeline(pipelines.refine);
@@ -199,7 +190,7 @@ export class TorusRenderer {
       const supersample = encoder.beginRenderPass({
         label: 'TorusRenderer.supersample',
         colorAttachments: [{ view: picture, loadOp: 'load', storeOp: 'store' }],
-        ...stamps(false, !scaled),
+        ...passTimestamps(timestamps, { last: !scaled }),
       });
       viewport(supersample);
       supersample.setPipeline(pipelines.supersample);
@@ -210,23 +201,13 @@ export class TorusRenderer {
     }
 
     if (scaled) {
-      const stampsLast = stamps(false, true).timestampWrites;
+      const stampsLast = passTimestamps(timestamps, { last: true }).timestampWrites;
       this.upscale.encode(encoder, targets.scaled(), this.view(output, this.formats.srgb), stampsLast);
     }
   }
 
   private view(texture: GPUTexture, format: GPUTextureFormat): GPUTextureView {
-    let views = this.views.get(texture);
-    if (!views) {
-      views = new Map();
-      this.views.set(texture, views);
-    }
-    let view = views.get(format);
-    if (!view) {
-      view = texture.createView({ format });
-      views.set(format, view);
-    }
-    return view;
+    return keptObject(this.views, texture, format, () => texture.createView({ format }));
   }
 
   /** The targets of `width`×`height` pictures, made once and kept for the last few sizes. */
@@ -256,14 +237,8 @@ export class TorusRenderer {
 
   /** Created when a texture is first shown with a filter, then reused. */
   private bindGroup(texture: GPUTexture, filter: Filter): GPUBindGroup {
-    let groups = this.bindGroups.get(texture);
-    if (!groups) {
-      groups = new Map();
-      this.bindGroups.set(texture, groups);
-    }
-    let group = groups.get(filter);
-    if (!group) {
-      group = this.device.createBindGroup({
+    return keptObject(this.bindGroups, texture, filter, () =>
+      this.device.createBindGroup({
         label: `TorusRenderer.bindGroup(${texture.label}, ${filter})`,
         layout: this.layouts.shared,
         entries: [
@@ -271,10 +246,8 @@ export class TorusRenderer {
           { binding: 1, resource: texture.createView() },
           { binding: 2, resource: this.samplers[filter] },
         ],
-      });
-      groups.set(filter, group);
-    }
-    return group;
+      }),
+    );
   }
 }
 
