@@ -142,15 +142,17 @@ export class TorusRenderer {
     const distance = antialiased ? targets.antialias().distanceView : null;
     const group = this.bindGroup(pattern, plan.filter);
     const timestamps = options.timestamps;
-    const attachments = (load: boolean): GPURenderPassColorAttachment[] => {
+    /** The picture (and distance) attachments of a pass that clears them first or draws over them. */
+    const attachments = (loadOp: GPULoadOp): GPURenderPassColorAttachment[] => {
       const [r, g, b, a] = plan.clear;
-      const colour: GPURenderPassColorAttachment = load
-        ? { view: picture, loadOp: 'load', storeOp: 'store' }
-        : { view: picture, loadOp: 'clear', storeOp: 'store', clearValue: { r, g, b, a } };
+      const colour: GPURenderPassColorAttachment =
+        loadOp === 'load'
+          ? { view: picture, loadOp: 'load', storeOp: 'store' }
+          : { view: picture, loadOp: 'clear', storeOp: 'store', clearValue: { r, g, b, a } };
       if (!distance) return [colour];
       return [
         colour,
-        load
+        loadOp === 'load'
           ? { view: distance, loadOp: 'load', storeOp: 'store' }
           : { view: distance, loadOp: 'clear', storeOp: 'store', clearValue: { r: -1, g: 0, b: 0, a: 0 } },
       ];
@@ -159,7 +161,7 @@ export class TorusRenderer {
 
     const primary = encoder.beginRenderPass({
       label: 'TorusRenderer.primary',
-      colorAttachments: attachments(false),
+      colorAttachments: attachments('clear'),
       ...passTimestamps(timestamps, { first: true }),
     });
     if (box.width > 0 && box.height > 0) {
@@ -174,7 +176,7 @@ export class TorusRenderer {
 
     const refine = encoder.beginRenderPass({
       label: 'TorusRenderer.refine',
-      colorAttachments: attachments(true),
+      colorAttachments: attachments('load'),
       ...passTimestamps(timestamps, { last: !antialiased && !scaled }),
     });
     viewport(refine);

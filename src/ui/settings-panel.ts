@@ -24,7 +24,8 @@ type Report = (error: unknown) => void;
 const format = (setting: RangeSetting, value: number) => `${value.toFixed(setting.digits)}${setting.unit ?? ''}`;
 
 /** A row holding `input` and its label, the label first unless `labelAfter` (a switch). */
-function labelledRow(setting: Setting, input: HTMLElement, labelAfter = false): HTMLElement {
+function labelledRow(setting: Setting, input: HTMLElement, options: { labelAfter?: boolean } = {}): HTMLElement {
+  const { labelAfter = false } = options;
   const row = document.createElement('div');
   row.className = labelAfter ? 'setting switch' : 'setting';
   input.id = `setting-${setting.id}`;
@@ -82,7 +83,7 @@ function rangeControl(setting: RangeSetting, app: SettingsApp, report: Report): 
 function switchControl(setting: SwitchSetting, app: SettingsApp, report: Report): [HTMLElement, Reflect] {
   const input = document.createElement('input');
   input.type = 'checkbox';
-  const row = labelledRow(setting, input, true);
+  const row = labelledRow(setting, input, { labelAfter: true });
   input.addEventListener('change', () => {
     app.set(setting.write(input.checked)).catch(report);
   });
