@@ -1,0 +1,318 @@
+// The app's GPU side: the session, the canvas size, the pattern on show, the render-on-demand
+// loop and device-loss recovery, drawing the state its app holds. Every GPU task (a frame, a
+// read-back, an off-screen picture, a ray inspection) runs in turn with the frames, after any
+// device rebuild. It owns no state of the scene: it asks `source` for the state and the time.
+// Kept whole here: that queue and what each task needs of the session. Apart: one canvas frame
+// (canvas-frame.ts), off-screen pictures (offscreen-pictures.ts), the pattern on show
+// (shown-pattern.ts) and the device-loss retries (device-recovery.ts).
+
+import type { Pixels } from '../gpu/canvas-readback';
+import { GpuSession, type OffscreenTarget } from '../gpu/gpu-session';
+import { resolveEye } from '../scene/frame-values';
+import { shaderVariant, variantKey, withoutAntialiasing } from '../scene/shader-variant';
+import { MAX_CANVAS_SIZE, type SceneState } from '../scene/state';
+import type { EventHub } from './app-events';
+import { drawCanvasFrame, type RenderedFrame } from './canvas-frame';
+import { CanvasSizer } from './canvas-sizer';
+import { DeviceRecovery } from './device-recovery';
+import { FrameLoop } from './frame-loop';
+import { checkPictureSize, renderPicture, type ImageSeries } from './offscreen-pictures';
+import type { Pattern, PatternLibrary } from './pattern-library';
+import { FULL_QUALITY, QualityController, type LoopQuality } from './quality-controller';
+import type { RayInspection } from './ray-inspection';
+import { ShownPattern } from './shown-pattern';
+
+/** What the scene draws: the app's state and animated time at this moment. */
+export interface SceneSource {
+  state(): SceneState;
+  seconds(): number;
+}
+
+export class GpuScene {
+  private gpu: GpuSession | null = null;
+  private sizer: CanvasSizer | null = null;
+  private submittedFrames = 0;
+  private lastLoopQuality: LoopQuality = FULL_QUALITY;
+  private readonly loop = new FrameLoop(
+    {
+      // A frame whose pipeline is still being built is skipped; follow() asks again once it is ready.
+      canDraw: () =>
+        this.gpu !== null && this.shown.texture !== null && this.gpu.renderer.isReady(shaderVariant(this.state)),
+      animating: () => this.state.animate && this.gpu !== null,
+      // Debug views are always drawn at full quality.
+      reducible: () => this.state.view === 'shaded',
+      drawLoopFrame: async (quality) => {
+        const frame = await this.render({ readPixels: false, asked: false, quality });
+        this.lastLoopQuality = frame.quality;
+        const { milliseconds, gpu } = frame;
+        this.events.emit({ kind: 'frame', milliseconds, gpu, scale: frame.quality.scale });
+        return frame.full;
+      },
+    },
+    new QualityController(window.devicePixelRatio || 1),
+  );
+  private readonly recovery = new DeviceRecovery(
+    () => this.restore(),
+    (message) => this.events.emit({ kind: 'fatal', message }),
+  );
+  private readonly shown: ShownPattern;
+
+  constructor(
+    private readonly canvas: HTMLCanvasElement,
+    private readonly source: SceneSource,
+    private readonly patterns: PatternLibrary,
+    private readonly events: EventHub,
+  ) {
+    this.shown = new ShownPattern(patterns, (message) =>
+      this.events.emit({ kind: 'notice', message, about: 'pattern' }),
+    );
+  }
+
+  private get state(): SceneState {
+    return this.source.state();
+  }
+
+  /** Acquires the GPU and builds every resource for the state of now. */
+  async open(): Promise<void> {
+    this.gpu = await this.createSession();
+  }
+
+  /** Sizes the canvas and shows the pattern: what the first frame waits for. */
+  async prepareFirstFrame(): Promise<void> {
+    const sized = new Promise<void>((resolve) => {
+      this.sizer = new CanvasSizer(this.canvas, this.maxCanvasSide, () => {
+        resolve();
+        this.prepareCanvasTargets();
+        this.requestRender();
+      });
+    });
+    this.sizer?.apply(this.state.size);
+    await Promise.race([sized, new Promise((resolve) => setTimeout(resolve, 500))]);
+    performance.mark('torus:canvas-sized');
+    await this.showPattern(this.state.pattern);
+    performance.mark('torus:pattern');
+  }
+
+  /** After the first frame: the loop draws on while animating, and its reduced pipeline is built. */
+  startLoop(): void {
+    if (this.state.animate) this.requestRender();
+    this.prepareLoopPipelines();
+  }
+
+  /** Prepares what the state `next` needs that `previous` did not, then draws it. */
+  async follow(previous: SceneState, next: SceneState): Promise<void> {
+    const variantChanged = variantKey(shaderVariant(next)) !== variantKey(shaderVariant(previous));
+    const waits: Promise<unknown>[] = [];
+    if (this.gpu) {
+      if (variantChanged) waits.push(this.gpu.renderer.preparePipeline(shaderVariant(next)));
+      if (next.pattern !== previous.pattern) waits.push(this.showPattern(next.pattern));
+      else if (next.filter !== previous.filter && this.shown.texture)
+        this.gpu.renderer.prepareTexture(this.shown.texture, next.filter);
+      if (next.size?.width !== previous.size?.width || next.size?.height !== previous.size?.height) {
+        this.sizer?.apply(next.size);
+      }
+    }
+    await Promise.all(waits);
+    this.prepareCanvasTargets();
+    this.requestRender();
+    if (variantChanged) this.prepareLoopPipelines();
+  }
+
+  /** Decodes a user's image into a pattern of the library (after any device rebuild). */
+  async addImage(image: Blob, fileName: string): Promise<Pattern> {
+    await this.recovery.pending;
+    return (await this.patterns.addImage(this.ready().uploader, image, fileName)).pattern;
+  }
+
+  /** Test hook: loses the GPU device as a reset would; resolves once the scene has recovered. */
+  async simulateDeviceLoss(): Promise<void> {
+    await this.ready().loseForTest();
+    await this.recovery.pending;
+  }
+
+  /** The quality the animation loop drew its last frame at. */
+  get loopQuality(): LoopQuality {
+    return this.lastLoopQuality;
+  }
+
+  /** Frames submitted to the GPU so far (render on demand keeps this still when idle). */
+  get frameCount(): number {
+    return this.submittedFrames;
+  }
+
+  /** No frame scheduled, no GPU task queued, no device rebuild (a change still loading may yet ask). */
+  get idle(): boolean {
+    return this.loop.idle && this.recovery.pending === null;
+  }
+
+  /** Largest picture side the device can render (for exports). */
+  get maxImageSize(): number {
+    return this.gpu?.maxTextureSize ?? MAX_CANVAS_SIZE;
+  }
+
+  /** The contract's 4096, or the device's texture limit where that is lower. */
+  get maxCanvasSide(): number {
+    return Math.min(MAX_CANVAS_SIZE, this.maxImageSize);
+  }
+
+  /** Width over height of the drawing buffer. */
+  get aspect(): number {
+    return this.canvas.width / Math.max(1, this.canvas.height);
+  }
+
+  /** Draws one frame now; resolves with its GPU milliseconds (wall time without timestamps). */
+  frame(): Promise<number> {
+    return this.enqueue(
+      async () => (await this.render({ readPixels: false, asked: true, quality: FULL_QUALITY })).milliseconds,
+    );
+  }
+
+  /** Draws one frame and reads the canvas texture back. */
+  pixels(): Promise<Pixels> {
+    return this.enqueue(async () => {
+      const { pixels } = await this.render({ readPixels: true, asked: true, quality: FULL_QUALITY });
+      if (!pixels) throw new Error('no pixels were read');
+      return pixels;
+    });
+  }
+
+  /** This moment's picture at width×height (camera as on screen), rendered off screen. */
+  renderImage(width: number, height: number, onProgress: (fraction: number) => void): Promise<Pixels> {
+    return this.enqueue(async () => {
+      const gpu = this.ready();
+      const scene = { state: this.asOnScreen(), texture: this.texture(gpu), seconds: this.source.seconds() };
+      return renderPicture(gpu, scene, { width, height }, { onProgress });
+    });
+  }
+
+  /**
+   * Pictures at width×height of this moment's settings (camera as on screen; later changes are not
+   * followed) at chosen animated times, rendered off screen into one target kept until `close()`.
+   */
+  imageSeries(width: number, height: number): ImageSeries {
+    checkPictureSize(width, height, this.maxImageSize);
+    const owner = this.ready();
+    const state = this.asOnScreen();
+    const texture = this.texture(owner);
+    let target: OffscreenTarget | null = null;
+    return {
+      renderAt: (seconds) =>
+        this.enqueue(() => {
+          if (this.ready() !== owner) throw new Error('The GPU was reset while the pictures were rendering.');
+          target ??= owner.createOffscreenTarget(width);
+          return renderPicture(owner, { state, texture, seconds }, { width, height }, { target });
+        }),
+      close: () =>
+        this.enqueue(() => {
+          target?.destroy();
+          target = null;
+          return Promise.resolve();
+        }),
+    };
+  }
+
+  /** Everything about the ray through drawing-buffer pixel (x, y); rejects for a point off the picture. */
+  inspect(x: number, y: number): Promise<RayInspection> {
+    const { width, height } = this.canvas;
+    return this.enqueue(async () => {
+      // Loaded on first use: the first frame does not wait for the inspector's code.
+      const { inspectPixel, pixelProblem } = await import('./ray-inspection');
+      const problem = pixelProblem(x, y, width, height);
+      if (problem) throw new RangeError(problem);
+      const gpu = this.ready();
+      return inspectPixel(gpu, this.state, this.source.seconds(), [width, height], this.texture(gpu), [x, y]);
+    });
+  }
+
+  /** Runs `task` on the GPU session in turn with the frames (after any device rebuild). */
+  withGpu<T>(
+    task: (gpu: GpuSession, state: SceneState, seconds: number, canvas: HTMLCanvasElement) => Promise<T>,
+  ): Promise<T> {
+    return this.enqueue(() => task(this.ready(), this.state, this.source.seconds(), this.canvas));
+  }
+
+  private createSession(): Promise<GpuSession> {
+    return GpuSession.create(this.canvas, shaderVariant(this.state), (info) => this.deviceLost(info));
+  }
+
+  /** The lost device's resources are gone; calls wait until restore() has rebuilt them. */
+  private deviceLost(info: GPUDeviceLostInfo): void {
+    this.gpu = null;
+    this.shown.texture = null;
+    this.recovery.lost(info);
+  }
+
+  /** A new adapter and device, every resource rebuilt: the same state and picture as before the loss. */
+  private async restore(): Promise<void> {
+    this.patterns.forgetTextures();
+    const gpu = await this.createSession();
+    await gpu.renderer.preparePipeline(shaderVariant(this.state));
+    this.gpu = gpu;
+    await this.showPattern(this.state.pattern);
+    this.prepareCanvasTargets();
+    this.events.emit({ kind: 'notice', message: 'The GPU was reset; the picture has been restored.' });
+    this.requestRender();
+    this.prepareLoopPipelines();
+  }
+
+  private ready(): GpuSession {
+    if (!this.gpu) throw new Error('The GPU is not ready.');
+    return this.gpu;
+  }
+
+  /** GPU tasks run in turn, after any device rebuild. */
+  private enqueue<T>(task: () => Promise<T>): Promise<T> {
+    return this.loop.enqueue(async () => {
+      await this.recovery.pending;
+      return task();
+    });
+  }
+
+  /** The state with the camera as on screen made explicit, for a picture of its own size. */
+  private asOnScreen(): SceneState {
+    const state = this.state;
+    return { ...state, eye: resolveEye(state, this.aspect), size: null };
+  }
+
+  /** The pattern on show, or the placeholder while there is none. */
+  private texture(gpu: GpuSession): GPUTexture {
+    return this.shown.texture ?? gpu.fallback;
+  }
+
+  private async showPattern(name: string): Promise<void> {
+    if (this.gpu) await this.shown.show(this.gpu, name, () => this.state.filter);
+  }
+
+  private requestRender(): void {
+    if (this.gpu && this.shown.texture) this.loop.request();
+  }
+
+  /** What the loop draws while the picture moves, built off the first frame's path. */
+  private prepareLoopPipelines(): void {
+    void this.gpu?.renderer.preparePipeline(withoutAntialiasing(shaderVariant(this.state))).catch(() => undefined);
+  }
+
+  /** The canvas's targets, made when its size or the view changes rather than in a frame. */
+  private prepareCanvasTargets(): void {
+    const variant = shaderVariant(this.state);
+    this.gpu?.renderer.prepareTargets(this.canvas.width, this.canvas.height, {
+      scaled: this.state.view === 'shaded',
+      antialias: variant.aa,
+    });
+  }
+
+  /**
+   * One frame into the canvas. `asked`: through the API, always timed and at full quality, its
+   * pipelines awaited; frames of the animation loop are timed only for the frame-time display.
+   */
+  private async render(options: { readPixels: boolean; asked: boolean; quality: LoopQuality }): Promise<RenderedFrame> {
+    const gpu = this.ready();
+    if (options.asked) await gpu.renderer.preparePipeline(shaderVariant(this.state));
+    const texture = this.shown.texture;
+    if (!texture) throw new Error('The renderer is not ready.');
+    this.submittedFrames += 1;
+    const scene = { state: this.state, seconds: this.source.seconds(), canvas: this.canvas, texture };
+    const { readPixels, quality } = options;
+    return drawCanvasFrame(gpu, scene, { readPixels, quality, timed: options.asked || this.state.stats });
+  }
+}
