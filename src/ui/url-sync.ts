@@ -1,6 +1,7 @@
 // Every setting lives in the URL: the address is replaced (never pushed, so the history does not
 // fill up) a moment after the state changes, and "Copy link" copies this moment's picture. Its
 // notice lasts until the picture changes (the link no longer shows it) or a few seconds pass.
+// Page parameters beside the scene's (LinkExtras) ride along in both.
 
 import type { AppEvents } from '../app/app-events';
 import { formatQuery } from '../scene/params';
@@ -12,6 +13,16 @@ export interface LinkedApp extends AppEvents {
   stillState(): SceneState;
 }
 
+/** Page parameters an address carries beside the scene's (the inspector's point, say). */
+export interface LinkExtras {
+  /** The parameters now: URL names and value strings. */
+  params(): Readonly<Record<string, string>>;
+  /** Calls `listener` whenever the parameters change. */
+  onChange(listener: () => void): void;
+}
+
+export const NO_EXTRAS: LinkExtras = { params: () => ({}), onChange: () => undefined };
+
 /** The page an address is made for: `window.location`'s origin and path. */
 export interface PagePlace {
   readonly origin: string;
@@ -21,9 +32,14 @@ export interface PagePlace {
 const DELAY_MS = 200;
 const BUILT_IN: readonly string[] = BUILT_IN_PATTERNS;
 
-/** The address of `state`'s picture on `page`: only the parameters that differ from the defaults. */
-export function stateLink(page: PagePlace, state: SceneState): string {
-  const query = formatQuery(state);
+/**
+ * The address of `state`'s picture on `page`: only the scene parameters that differ from the
+ * defaults, then the `extras` (set over any scene parameter of the same name).
+ */
+export function stateLink(page: PagePlace, state: SceneState, extras: Readonly<Record<string, string>> = {}): string {
+  const params = new URLSearchParams(formatQuery(state));
+  for (const [name, value] of Object.entries(extras)) params.set(name, value);
+  const query = params.toString();
   return `${page.origin}${page.pathname}${query ? `?${query}` : ''}`;
 }
 
@@ -32,17 +48,24 @@ export function showsOwnImage(state: SceneState): boolean {
   return !BUILT_IN.includes(state.pattern);
 }
 
-export function currentLink(app: LinkedApp): string {
-  return stateLink(window.location, app.stillState());
+/** The address of this moment's picture on this page. */
+export function currentLink(app: LinkedApp, extras: LinkExtras = NO_EXTRAS): string {
+  return stateLink(window.location, app.stillState(), extras.params());
 }
 
-export function bindUrlSync(app: LinkedApp): void {
+/** Calls `listener` whenever what the address shows may have changed. */
+function onLinkChange(app: LinkedApp, extras: LinkExtras, listener: () => void): void {
+  app.on('state', listener);
+  extras.onChange(listener);
+}
+
+export function bindUrlSync(app: LinkedApp, extras: LinkExtras = NO_EXTRAS): void {
   let timer: ReturnType<typeof setTimeout> | null = null;
-  app.on('state', () => {
+  onLinkChange(app, extras, () => {
     if (timer !== null) return;
     timer = setTimeout(() => {
       timer = null;
-      const link = currentLink(app);
+      const link = currentLink(app, extras);
       if (link !== window.location.href) history.replaceState(history.state, '', link);
     }, DELAY_MS);
   });
@@ -54,17 +77,18 @@ export function bindCopyLink(
   field: HTMLInputElement,
   notices: Notices,
   app: LinkedApp,
+  extras: LinkExtras = NO_EXTRAS,
 ): void {
   let copied: string | null = null;
-  app.on('state', () => {
-    if (copied !== null && currentLink(app) !== copied) {
+  onLinkChange(app, extras, () => {
+    if (copied !== null && currentLink(app, extras) !== copied) {
       notices.clear('link');
       field.hidden = true;
       copied = null;
     }
   });
   const copy = async (): Promise<void> => {
-    const link = currentLink(app);
+    const link = currentLink(app, extras);
     history.replaceState(history.state, '', link);
     const own = showsOwnImage(app.stillState())
       ? ' Your own image stays on this device: the link opens with a built-in pattern instead.'

@@ -18,6 +18,14 @@ describe('stateLink', () => {
     expect(stateLink(page, state)).toBe('https://example.org/torus-tracer/?R=2&eye=0%2C1%2C5&pattern=waves&animate=0');
   });
 
+  it('adds the page parameters beside the scene, after it', () => {
+    const state = { ...DEFAULT_STATE, pattern: 'waves' };
+    expect(stateLink(page, state, { inspect: '0.5,0.25' })).toBe(
+      'https://example.org/torus-tracer/?pattern=waves&inspect=0.5%2C0.25',
+    );
+    expect(stateLink(page, DEFAULT_STATE, { inspect: '1,0' })).toBe('https://example.org/torus-tracer/?inspect=1%2C0');
+  });
+
   it('opens the same state it was made from', () => {
     const state = {
       ...DEFAULT_STATE,
