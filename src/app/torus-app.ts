@@ -43,6 +43,8 @@ export class TorusApp implements AppEvents {
 
   /** Acquires the GPU, builds every resource and draws the first frame. */
   async start(): Promise<void> {
+    // The pattern's file downloads while the GPU starts.
+    this.patterns.prefetch(this.state.pattern);
     await this.scene.open();
     performance.mark('torus:gpu-session');
     const asked = this.state;
