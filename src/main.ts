@@ -13,7 +13,7 @@ import { bindExport, fillExportSizes } from './ui/export-controls';
 import { showFatalError } from './ui/fatal-error';
 import { FocusOrigin } from './ui/focus-origin';
 import { FrameStats } from './ui/frame-stats';
-import { INSPECT_PARAM, formatFraction, parseFraction, type Fraction } from './ui/inspect-link';
+import { INSPECT_PARAM, fractionParams, parseFraction, type Fraction } from './ui/inspect-link';
 import { InspectMode } from './ui/inspect-mode';
 import { lazyInspectorView } from './ui/inspector-view';
 import { bindImageInput } from './ui/image-input';
@@ -158,8 +158,7 @@ bindImageInput(imageFile, document.body, app, report);
 
 // Links carry the scene and, while the inspector shows a point, that point.
 const inspectorLink = {
-  params: (): Record<string, string> =>
-    inspector.fraction ? { [INSPECT_PARAM]: formatFraction(inspector.fraction) } : {},
+  params: () => fractionParams(inspector.fraction),
   onChange: (listener: () => void) => inspector.subscribe(listener),
 };
 bindUrlSync(app, inspectorLink);

@@ -38,10 +38,7 @@ export const fractionOf = ([x, y]: readonly [number, number], width: number, hei
   (y + 0.5) / height,
 ];
 
-/** `query` (no leading ?) with `inspect=` set (written as the other parameters are), or as it is without a fraction. */
-export function withFraction(query: string, fraction: Fraction | null): string {
-  if (!fraction) return query;
-  const params = new URLSearchParams(query);
-  params.set(INSPECT_PARAM, formatFraction(fraction));
-  return params.toString();
+/** The page parameters a link carries for the inspector: `inspect=` with a fraction, none without. */
+export function fractionParams(fraction: Fraction | null): Record<string, string> {
+  return fraction ? { [INSPECT_PARAM]: formatFraction(fraction) } : {};
 }

@@ -2,7 +2,9 @@
 // falls back in the same pixel at every size, and the link carries it as the other parameters are.
 
 import { describe, expect, it } from 'vitest';
-import { formatFraction, fractionOf, parseFraction, pixelAt, withFraction } from '../../../src/ui/inspect-link';
+import { DEFAULT_STATE } from '../../../src/scene/state';
+import { formatFraction, fractionOf, fractionParams, parseFraction, pixelAt } from '../../../src/ui/inspect-link';
+import { stateLink } from '../../../src/ui/url-sync';
 
 describe('inspect=fx,fy', () => {
   it('takes two fractions from 0 to 1, and refuses anything else', () => {
@@ -25,9 +27,11 @@ describe('inspect=fx,fy', () => {
     expect(pixelAt([1, 1], 10, 20)).toEqual([9, 19]);
   });
 
-  it('adds itself to a query, and leaves a query alone without one', () => {
-    expect(withFraction('animate=0', [0.5, 0.25])).toBe('animate=0&inspect=0.5%2C0.25');
-    expect(withFraction('', [0.5, 0.25])).toBe('inspect=0.5%2C0.25');
-    expect(withFraction('animate=0', null)).toBe('animate=0');
+  it('adds itself to a link after the scene, and leaves a link alone without one', () => {
+    const page = { origin: 'http://x', pathname: '/' };
+    const paused = { ...DEFAULT_STATE, animate: false };
+    expect(stateLink(page, paused, fractionParams([0.5, 0.25]))).toBe('http://x/?animate=0&inspect=0.5%2C0.25');
+    expect(stateLink(page, DEFAULT_STATE, fractionParams([0.5, 0.25]))).toBe('http://x/?inspect=0.5%2C0.25');
+    expect(stateLink(page, paused, fractionParams(null))).toBe('http://x/?animate=0');
   });
 });
