@@ -6,14 +6,14 @@ import { TorusApp } from './app/torus-app';
 import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
 import { paramWarning, parseQuery } from './scene/params';
-import { BUILT_IN_PATTERNS, DEFAULT_STATE } from './scene/state';
+import { DEFAULT_STATE } from './scene/state';
 import { bindGlideSwitch, CameraMover } from './ui/camera-mover';
 import { bindControls } from './ui/controls';
 import { bindExport, fillExportSizes } from './ui/export-controls';
 import { showFatalError } from './ui/fatal-error';
 import { FocusOrigin } from './ui/focus-origin';
 import { FrameStats } from './ui/frame-stats';
-import { INSPECT_PARAM, parseFraction, withFraction, type Fraction } from './ui/inspect-link';
+import { INSPECT_PARAM, fractionParams, parseFraction, type Fraction } from './ui/inspect-link';
 import { InspectMode } from './ui/inspect-mode';
 import { lazyInspectorView } from './ui/inspector-view';
 import { bindImageInput } from './ui/image-input';
@@ -48,13 +48,9 @@ const defaults = { ...DEFAULT_STATE, animate: !prefersStill, stats: !navigator.w
 const parsed = parseQuery(window.location.search, defaults);
 for (const warning of parsed.warnings) console.warn(warning.message);
 
-let stateNotices: StateNotices | null = null;
-const app = new TorusApp(
-  canvas,
-  (message, about) => (about && stateNotices ? stateNotices.about(message, about) : report(message)),
-  parsed.state,
-);
-stateNotices = new StateNotices(notices, app);
+const app = new TorusApp(canvas, parsed.state);
+const stateNotices = new StateNotices(notices, app);
+app.on('notice', ({ message, about }) => (about ? stateNotices.about(message, about) : report(message)));
 let source: WarningSource = 'link';
 for (const warning of parsed.warnings) stateNotices.warn(warning, source);
 // The inspector's point (page state, not scene state): opened once the first frame is drawn.
@@ -69,7 +65,7 @@ if (askedPoint !== null) {
     stateNotices.warn(warning, 'link');
   }
 }
-app.onWarning = (warning) => stateNotices.warn(warning, source);
+app.on('warning', ({ warning }) => stateNotices.warn(warning, source));
 
 const exportSize = element<HTMLSelectElement>('#export-size');
 fillExportSizes(exportSize, app.maxImageSize);
@@ -90,18 +86,18 @@ const ready = app.start().then(
 );
 ready.catch(() => undefined);
 window.torusApp = createTorusApi(app, ready);
-app.onFatal = (message) => {
+app.on('fatal', ({ message }) => {
   console.error(message);
   showFatalError(fatalPanel, canvas, message);
-};
+});
 
 const frameStats = new FrameStats(new Readout(element<HTMLElement>('#frame-stats')));
-app.onFrame = (milliseconds, gpu, scale) => {
+app.on('frame', ({ milliseconds, gpu, scale }) => {
   frameStats.note({ scale: `${Math.round(scale * 100)} %` });
   frameStats.record(milliseconds, gpu);
-};
+});
 frameStats.show(parsed.state.stats);
-app.subscribe((state) => frameStats.show(state.stats));
+app.on('state', ({ state }) => frameStats.show(state.stats));
 
 bindControls(
   app,
@@ -161,19 +157,18 @@ element<HTMLButtonElement>('#add-image').addEventListener('click', () => imageFi
 bindImageInput(imageFile, document.body, app, report);
 
 // Links carry the scene and, while the inspector shows a point, that point.
-const linked = {
-  urlQuery: () => withFraction(app.urlQuery(), inspector.fraction),
-  subscribe: (listener: () => void) => {
-    app.subscribe(listener);
-    inspector.subscribe(listener);
-  },
+const inspectorLink = {
+  params: () => fractionParams(inspector.fraction),
+  onChange: (listener: () => void) => inspector.subscribe(listener),
 };
-bindUrlSync(linked);
-const builtIn: readonly string[] = BUILT_IN_PATTERNS;
-bindCopyLink(element<HTMLButtonElement>('#copy-link'), element<HTMLInputElement>('#link-field'), notices, {
-  ...linked,
-  showsOwnImage: () => !builtIn.includes(app.getState().pattern),
-});
+bindUrlSync(app, inspectorLink);
+bindCopyLink(
+  element<HTMLButtonElement>('#copy-link'),
+  element<HTMLInputElement>('#link-field'),
+  notices,
+  app,
+  inspectorLink,
+);
 bindExport(
   canvas,
   {

@@ -1,209 +1,100 @@
-// The running app: owns the scene state, the render-on-demand loop and the GPU scene, and
-// implements what window.torusApp and the controls offer. Knows nothing of the DOM controls; they
-// talk to it through `set`, the camera and image methods, and `subscribe`.
+// The running app: owns the scene state and the animation clock, and implements what
+// window.torusApp and the controls offer. Knows nothing of the DOM controls; they talk to it
+// through `set`, the camera and image methods, and hear of it through `on` (app-events.ts). What
+// the state needs on the GPU, and every GPU task in turn with the frames, is gpu-scene.ts's.
 
 import type { Pixels } from '../gpu/canvas-readback';
+import type { GpuSession } from '../gpu/gpu-session';
 import type { Vec3 } from '../math/vec3';
-import { framePlan, resolveEye, type FramePlan } from '../scene/frame-values';
-import {
-  applyParams,
-  formatQuery,
-  formatState,
-  type ParamInput,
-  type ParamName,
-  type ParamWarning,
-} from '../scene/params';
-import { shaderVariant, variantKey, withoutAntialiasing } from '../scene/shader-variant';
-import { DEFAULT_STATE, MAX_CANVAS_SIZE, foldPose, type SceneState } from '../scene/state';
+import { resolveEye } from '../scene/frame-values';
+import { applyParams, type ParamInput, type ParamWarning } from '../scene/params';
+import { DEFAULT_STATE, foldPose, type SceneState } from '../scene/state';
 import { AnimationClock } from './animation-clock';
-import { CanvasSizer } from './canvas-sizer';
-import { GpuSession, type FrameResult, type OffscreenTarget } from '../gpu/gpu-session';
-import { FrameLoop } from './frame-loop';
-import { FULL_QUALITY, QualityController, type LoopQuality } from './quality-controller';
+import { EventHub, type AppEventKind, type AppEventOf, type AppEvents, type Unsubscribe } from './app-events';
+import { GpuScene } from './gpu-scene';
+import type { ImageSeries } from './offscreen-pictures';
 import { PatternLibrary } from './pattern-library';
+import type { LoopQuality } from './quality-controller';
 import type { RayInspection } from './ray-inspection';
 import { usableState } from './usable-state';
-
-/** Pictures of one moment's settings at chosen animated times (the frames of a video). */
-export interface ImageSeries {
-  /** The picture at animated time `seconds`. */
-  renderAt(seconds: number): Promise<Pixels>;
-  /** Frees the series' GPU target once the pictures before it are done. */
-  close(): Promise<void>;
-}
 
 /** The speeds of the animated pose. */
 function speedsChanged(a: SceneState, b: SceneState): boolean {
   return a.spinSpeed !== b.spinSpeed || a.tiltSpeed !== b.tiltSpeed || a.lightSpeed !== b.lightSpeed;
 }
 
-export class TorusApp {
-  private gpu: GpuSession | null = null;
-  private texture: GPUTexture | null = null;
-  private textureRequest = 0;
-  private sizer: CanvasSizer | null = null;
+export class TorusApp implements AppEvents {
   private readonly clock = new AnimationClock();
-  private readonly listeners = new Set<(state: SceneState) => void>();
-  private submittedFrames = 0;
-  private lastLoopQuality: LoopQuality = FULL_QUALITY;
-  private readonly loop = new FrameLoop(
-    {
-      // A frame whose pipeline is still being built is skipped; commit() asks again once it is ready.
-      canDraw: () => this.gpu !== null && this.texture !== null && this.gpu.renderer.isReady(shaderVariant(this.state)),
-      animating: () => this.state.animate && this.gpu !== null,
-      // Debug views are always drawn at full quality.
-      reducible: () => this.state.view === 'shaded',
-      drawLoopFrame: async (quality) => {
-        const frame = await this.render({ readPixels: false, asked: false, quality });
-        this.lastLoopQuality = frame.quality;
-        this.onFrame?.(frame.milliseconds, frame.gpu, frame.quality.scale);
-        return frame.full;
-      },
-    },
-    new QualityController(window.devicePixelRatio || 1),
-  );
-  /** Pending while a lost device is being replaced. */
-  private recovery: Promise<void> | null = null;
+  private readonly events = new EventHub();
   readonly patterns = new PatternLibrary();
-  /** Told when the GPU is gone for good (no adapter or device after a loss). */
-  onFatal: ((message: string) => void) | null = null;
-  /** Told of every frame the animation loop draws: milliseconds (GPU time if `gpu`) and its render scale. */
-  onFrame: ((milliseconds: number, gpu: boolean, scale: number) => void) | null = null;
-  /** Told of every value that was not used (after the console). */
-  onWarning: ((warning: ParamWarning) => void) | null = null;
+  private readonly scene: GpuScene;
 
-  /** `notify` hears non-fatal news; `about` names the parameter it concerns, if one. */
   constructor(
-    private readonly canvas: HTMLCanvasElement,
-    private readonly notify: (message: string, about?: ParamName) => void,
+    canvas: HTMLCanvasElement,
     private state: SceneState,
-  ) {}
+  ) {
+    const source = { state: () => this.state, seconds: () => this.clock.seconds() };
+    this.scene = new GpuScene(canvas, source, this.patterns, this.events);
+  }
+
+  on<K extends AppEventKind>(kind: K, listener: (event: AppEventOf<K>) => void): Unsubscribe {
+    return this.events.on(kind, listener);
+  }
 
   /** Acquires the GPU, builds every resource and draws the first frame. */
   async start(): Promise<void> {
     // The pattern's file downloads while the GPU starts.
     this.patterns.prefetch(this.state.pattern);
-    this.gpu = await this.createScene();
+    await this.scene.open();
     performance.mark('torus:gpu-session');
     const asked = this.state;
     this.state = this.validate(asked, asked);
     // The listeners (the menus) saw the asked-for state; tell them what replaced it.
     if (this.state !== asked) this.announce(this.state);
-    const sized = new Promise<void>((resolve) => {
-      this.sizer = new CanvasSizer(this.canvas, this.maxCanvasSide(), () => {
-        resolve();
-        this.prepareCanvasTargets();
-        this.requestRender();
-      });
-    });
-    this.sizer?.apply(this.state.size);
-    await Promise.race([sized, new Promise((resolve) => setTimeout(resolve, 500))]);
-    performance.mark('torus:canvas-sized');
-    await this.showPattern(this.state.pattern);
-    performance.mark('torus:pattern');
+    await this.scene.prepareFirstFrame();
     if (this.state.animate) this.clock.start();
     // The session was made with this state's pipelines; frame() waits for any the sizing changed.
     await this.frame();
     performance.mark('torus:first-frame');
-    if (this.state.animate) this.requestRender();
-    this.prepareLoopPipelines();
-  }
-
-  /** What the loop draws while the picture moves, built off the first frame's path. */
-  private prepareLoopPipelines(): void {
-    void this.gpu?.renderer.preparePipeline(withoutAntialiasing(shaderVariant(this.state))).catch(() => undefined);
-  }
-
-  private createScene(): Promise<GpuSession> {
-    return GpuSession.create(this.canvas, shaderVariant(this.state), (info) => this.deviceLost(info));
-  }
-
-  /**
-   * A lost device (a GPU reset, a driver update, the browser reclaiming it) is replaced: a new
-   * adapter and device, every resource rebuilt, the same state and picture. Calls made meanwhile
-   * wait for it.
-   */
-  private deviceLost(info: GPUDeviceLostInfo): void {
-    console.warn(`The GPU device was lost (${info.reason || 'unknown'}: ${info.message}); rebuilding.`);
-    this.gpu = null;
-    this.texture = null;
-    this.recovery = this.rebuild().finally(() => {
-      this.recovery = null;
-    });
-  }
-
-  private async rebuild(): Promise<void> {
-    const attempts = 3;
-    for (let attempt = 1; attempt <= attempts; attempt++) {
-      try {
-        this.patterns.forgetTextures();
-        const gpu = await this.createScene();
-        await gpu.renderer.preparePipeline(shaderVariant(this.state));
-        this.gpu = gpu;
-        await this.showPattern(this.state.pattern);
-        this.prepareCanvasTargets();
-        this.notify('The GPU was reset; the picture has been restored.');
-        this.requestRender();
-        this.prepareLoopPipelines();
-        return;
-      } catch (error) {
-        if (attempt === attempts) {
-          this.onFatal?.(`The GPU was lost and could not be recovered: ${(error as Error).message}`);
-          return;
-        }
-        await new Promise((resolve) => setTimeout(resolve, 200 * attempt));
-      }
-    }
-  }
-
-  /** Test hook: loses the GPU device as a reset would; resolves once the app has recovered. */
-  async simulateDeviceLoss(): Promise<void> {
-    await this.ready().loseForTest();
-    await this.recovery;
+    this.scene.startLoop();
   }
 
   getState(): SceneState {
     return this.state;
   }
 
-  subscribe(listener: (state: SceneState) => void): void {
-    this.listeners.add(listener);
-  }
-
   /** The quality the animation loop drew its last frame at. */
   get loopQuality(): LoopQuality {
-    return this.lastLoopQuality;
+    return this.scene.loopQuality;
   }
 
   /** Frames submitted to the GPU so far (render on demand keeps this still when idle). */
   get frameCount(): number {
-    return this.submittedFrames;
+    return this.scene.frameCount;
   }
 
   /** No frame scheduled, no GPU task queued, no device rebuild (a change still loading may yet ask). */
   get idle(): boolean {
-    return this.loop.idle && this.recovery === null;
+    return this.scene.idle;
   }
 
   /** Largest picture side the device can render (for exports). */
   get maxImageSize(): number {
-    return this.gpu?.maxTextureSize ?? MAX_CANVAS_SIZE;
+    return this.scene.maxImageSize;
   }
 
   /** The camera position in use: the state's, or the fitted view for this canvas. */
   currentEye(): Vec3 {
-    return resolveEye(this.state, this.aspect());
+    return resolveEye(this.state, this.scene.aspect);
   }
 
-  /** The state with the pose at this moment folded in and the camera made explicit. */
-  describe(): Record<string, string> {
+  /**
+   * This moment's picture as a state that stands still: the pose of this moment folded in. A fitted
+   * camera stays fitted (a link refits it on another screen) unless `explicitEye` fixes it as shown.
+   */
+  stillState(options: { explicitEye?: boolean } = {}): SceneState {
     const folded = this.foldPose(this.state);
-    return formatState({ ...folded, eye: resolveEye(folded, this.aspect()) });
-  }
-
-  /** The query string of this moment's picture (a fitted camera stays fitted). */
-  urlQuery(): string {
-    return formatQuery(this.foldPose(this.state));
+    return options.explicitEye ? { ...folded, eye: resolveEye(folded, this.scene.aspect) } : folded;
   }
 
   /** Applies URL-style parameters as if the user had changed them; resolves once in effect. */
@@ -231,8 +122,7 @@ export class TorusApp {
    * readable message (and the current texture stays) when it cannot be used at all.
    */
   async addImage(image: Blob, fileName: string): Promise<string> {
-    await this.recovery;
-    const { pattern } = await this.patterns.addImage(this.ready().uploader, image, fileName);
+    const pattern = await this.scene.addImage(image, fileName);
     // The menu lists the new pattern before the state moves to it.
     this.announce(this.state);
     await this.set({ pattern: pattern.name });
@@ -241,18 +131,12 @@ export class TorusApp {
 
   /** Draws one frame now; resolves with its GPU milliseconds (wall time without timestamps). */
   frame(): Promise<number> {
-    return this.enqueue(
-      async () => (await this.render({ readPixels: false, asked: true, quality: FULL_QUALITY })).milliseconds,
-    );
+    return this.scene.frame();
   }
 
   /** Draws one frame and reads the canvas texture back. */
   pixels(): Promise<Pixels> {
-    return this.enqueue(async () => {
-      const { pixels } = await this.render({ readPixels: true, asked: true, quality: FULL_QUALITY });
-      if (!pixels) throw new Error('no pixels were read');
-      return pixels;
-    });
+    return this.scene.pixels();
   }
 
   /** This moment's picture at width×height (camera as on screen), rendered off screen. */
@@ -261,12 +145,7 @@ export class TorusApp {
     height: number,
     onProgress: (fraction: number) => void = () => undefined,
   ): Promise<Pixels> {
-    return this.enqueue(async () => {
-      const gpu = this.ready();
-      const state = { ...this.state, eye: this.currentEye(), size: null };
-      const texture = this.texture ?? gpu.fallback;
-      return this.renderPicture(gpu, state, texture, this.clock.seconds(), width, height, onProgress);
-    });
+    return this.scene.renderImage(width, height, onProgress);
   }
 
   /**
@@ -274,82 +153,24 @@ export class TorusApp {
    * followed) at chosen animated times, rendered off screen into one target kept until `close()`.
    */
   imageSeries(width: number, height: number): ImageSeries {
-    const limit = this.maxImageSize;
-    if (![width, height].every((side) => Number.isInteger(side) && side >= 1 && side <= limit)) {
-      throw new RangeError(`${width} × ${height} is outside what this GPU renders: 1 to ${limit} pixels a side.`);
-    }
-    const owner = this.ready();
-    const state = { ...this.state, eye: this.currentEye(), size: null };
-    const texture = this.texture ?? owner.fallback;
-    let target: OffscreenTarget | null = null;
-    return {
-      renderAt: (seconds) =>
-        this.enqueue(() => {
-          if (this.ready() !== owner) throw new Error('The GPU was reset while the pictures were rendering.');
-          target ??= owner.createOffscreenTarget(width);
-          return this.renderPicture(owner, state, texture, seconds, width, height, () => undefined, target);
-        }),
-      close: () =>
-        this.enqueue(() => {
-          target?.destroy();
-          target = null;
-          return Promise.resolve();
-        }),
-    };
-  }
-
-  private async renderPicture(
-    gpu: GpuSession,
-    state: SceneState,
-    texture: GPUTexture,
-    seconds: number,
-    width: number,
-    height: number,
-    onProgress: (fraction: number) => void,
-    target?: OffscreenTarget,
-  ): Promise<Pixels> {
-    await gpu.renderer.preparePipeline(shaderVariant(state));
-    const plan = framePlan(state, seconds, width, height);
-    return gpu.renderOffscreen(
-      width,
-      height,
-      (encoder, output, area) => gpu.renderer.encode(encoder, output, plan, texture, { area }),
-      onProgress,
-      target,
-    );
+    return this.scene.imageSeries(width, height);
   }
 
   /** Everything about the ray through drawing-buffer pixel (x, y); rejects for a point off the picture. */
   inspect(x: number, y: number): Promise<RayInspection> {
-    const { width, height } = this.canvas;
-    return this.enqueue(async () => {
-      // Loaded on first use: the first frame does not wait for the inspector's code.
-      const { inspectPixel, pixelProblem } = await import('./ray-inspection');
-      const problem = pixelProblem(x, y, width, height);
-      if (problem) throw new RangeError(problem);
-      const gpu = this.ready();
-      return inspectPixel(gpu, this.state, this.clock.seconds(), [width, height], this.texture ?? gpu.fallback, [x, y]);
-    });
+    return this.scene.inspect(x, y);
   }
 
-  /** Runs `task` on the GPU scene in turn with the frames (after any device rebuild). */
+  /** Runs `task` on the GPU session in turn with the frames (after any device rebuild). */
   withGpu<T>(
     task: (gpu: GpuSession, state: SceneState, seconds: number, canvas: HTMLCanvasElement) => Promise<T>,
   ): Promise<T> {
-    return this.enqueue(() => task(this.ready(), this.state, this.clock.seconds(), this.canvas));
+    return this.scene.withGpu(task);
   }
 
-  private ready(): GpuSession {
-    if (!this.gpu) throw new Error('The GPU is not ready.');
-    return this.gpu;
-  }
-
-  /** GPU tasks run in turn, after any device rebuild. */
-  private enqueue<T>(task: () => Promise<T>): Promise<T> {
-    return this.loop.enqueue(async () => {
-      await this.recovery;
-      return task();
-    });
+  /** Test hook: loses the GPU device as a reset would; resolves once the app has recovered. */
+  simulateDeviceLoss(): Promise<void> {
+    return this.scene.simulateDeviceLoss();
   }
 
   /** Makes `next` the state: tells the listeners, prepares what it needs, then draws. */
@@ -358,29 +179,14 @@ export class TorusApp {
     if (next.animate) this.clock.start();
     this.state = next;
     this.announce(next);
-    const waits: Promise<unknown>[] = [];
-    if (this.gpu) {
-      if (variantKey(shaderVariant(next)) !== variantKey(shaderVariant(previous))) {
-        waits.push(this.gpu.renderer.preparePipeline(shaderVariant(next)));
-      }
-      if (next.pattern !== previous.pattern) waits.push(this.showPattern(next.pattern));
-      else if (next.filter !== previous.filter && this.texture)
-        this.gpu.renderer.prepareTexture(this.texture, next.filter);
-      if (next.size?.width !== previous.size?.width || next.size?.height !== previous.size?.height) {
-        this.sizer?.apply(next.size);
-      }
-    }
-    await Promise.all(waits);
-    this.prepareCanvasTargets();
-    this.requestRender();
-    if (variantKey(shaderVariant(next)) !== variantKey(shaderVariant(previous))) this.prepareLoopPipelines();
+    await this.scene.follow(previous, next);
   }
 
   /** Values the app cannot use are replaced by what it had, with a warning. */
   private validate(state: SceneState, base: SceneState): SceneState {
     const usable = usableState(state, base, {
       hasPattern: (name) => this.patterns.has(name),
-      maxCanvasSide: this.maxCanvasSide(),
+      maxCanvasSide: this.scene.maxCanvasSide,
     });
     for (const warning of usable.warnings) this.warn(warning);
     return usable.state;
@@ -388,95 +194,14 @@ export class TorusApp {
 
   private warn(warning: ParamWarning): void {
     console.warn(warning.message);
-    this.onWarning?.(warning);
-  }
-
-  /** The contract's 4096, or the device's texture limit where that is lower. */
-  private maxCanvasSide(): number {
-    return Math.min(MAX_CANVAS_SIZE, this.maxImageSize);
+    this.events.emit({ kind: 'warning', warning });
   }
 
   private announce(state: SceneState): void {
-    for (const listener of this.listeners) listener(state);
+    this.events.emit({ kind: 'state', state });
   }
 
   private foldPose(state: SceneState): SceneState {
     return foldPose(state, this.clock.seconds());
   }
-
-  private aspect(): number {
-    return this.canvas.width / Math.max(1, this.canvas.height);
-  }
-
-  private async showPattern(name: string): Promise<void> {
-    const gpu = this.gpu;
-    if (!gpu) return;
-    const request = ++this.textureRequest;
-    let texture = gpu.fallback;
-    try {
-      const image = await this.patterns.texture(gpu.uploader, name);
-      if (image.downscaledFrom) {
-        const { width, height } = image.downscaledFrom;
-        this.notify(
-          `The image was ${width}×${height}, larger than this GPU allows (${gpu.maxTextureSize}); it was scaled down to fit.`,
-          'pattern',
-        );
-      }
-      texture = image.texture;
-    } catch (error) {
-      this.notify(
-        `The ${name} pattern could not be loaded (${(error as Error).message}); showing a placeholder.`,
-        'pattern',
-      );
-    }
-    if (request !== this.textureRequest) return;
-    gpu.renderer.prepareTexture(texture, this.state.filter);
-    this.texture = texture;
-  }
-
-  private requestRender(): void {
-    if (this.gpu && this.texture) this.loop.request();
-  }
-
-  /** The canvas's targets, made when its size or the view changes rather than in a frame. */
-  private prepareCanvasTargets(): void {
-    const variant = shaderVariant(this.state);
-    this.gpu?.renderer.prepareTargets(this.canvas.width, this.canvas.height, {
-      scaled: this.state.view === 'shaded',
-      antialias: variant.aa,
-    });
-  }
-
-  /**
-   * One frame into the canvas. `asked`: through the API, always timed and at full quality, its
-   * pipelines awaited. A loop frame below full quality traces a scaled picture and defers
-   * anti-aliasing where `quality` says so (if those pipelines are ready; else it is full).
-   */
-  private async render(options: { readPixels: boolean; asked: boolean; quality: LoopQuality }): Promise<RenderedFrame> {
-    const gpu = this.ready();
-    const full = shaderVariant(this.state);
-    if (options.asked) await gpu.renderer.preparePipeline(full);
-    const texture = this.texture;
-    if (!texture) throw new Error('The renderer is not ready.');
-    const reduced = withoutAntialiasing(full);
-    const quality = options.quality.antialias || gpu.renderer.isReady(reduced) ? options.quality : FULL_QUALITY;
-    const plan = framePlan(this.state, this.clock.seconds(), this.canvas.width, this.canvas.height, quality.scale);
-    const drawn: FramePlan = quality.antialias ? plan : { ...plan, variant: reduced };
-    this.submittedFrames += 1;
-    const frame = await gpu.submit(
-      (encoder, output, timestamps) => gpu.renderer.encode(encoder, output, drawn, texture, { timestamps }),
-      {
-        readPixels: options.readPixels,
-        // Frames of the animation loop are timed only for the frame-time display.
-        timed: options.asked || this.state.stats,
-      },
-    );
-    return { ...frame, quality, full: quality.scale >= 1 && variantKey(drawn.variant) === variantKey(full) };
-  }
-}
-
-interface RenderedFrame extends FrameResult {
-  readonly quality: LoopQuality;
-  /** The picture is the full-quality one (what frame() and a fresh load draw). */
-  readonly full: boolean;
 }

@@ -5,15 +5,15 @@
 // overlay (never drawn into the canvas), and inspected again whenever the state or the canvas size
 // changes. Escape, the button or I leave the mode.
 
+import type { AppEvents } from '../app/app-events';
 import type { RayInspection } from '../app/ray-inspection';
 import type { SceneState } from '../scene/state';
 import { fractionOf, pixelAt, type Fraction } from './inspect-link';
 import type { InspectorView } from './inspector-view';
 
-export interface InspectedApp {
+export interface InspectedApp extends AppEvents {
   getState(): SceneState;
   set(params: Record<string, string>): Promise<void>;
-  subscribe(listener: (state: SceneState) => void): void;
   inspect(x: number, y: number): Promise<RayInspection>;
 }
 
@@ -52,7 +52,7 @@ export class InspectMode {
   ) {
     const { button, canvas } = elements;
     button.addEventListener('click', () => void this.toggle().catch(report));
-    app.subscribe((state) => {
+    app.on('state', ({ state }) => {
       if (!this.on) return;
       // Play while inspecting: the inspector describes a still picture, so it steps aside.
       if (state.animate) return void this.leave(false);

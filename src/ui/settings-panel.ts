@@ -3,6 +3,7 @@
 // nothing in the current state. Every slider move goes to the app at once (the frame loop decides
 // when to draw), so no move waits for a frame and none can be overwritten. No GPU calls here.
 
+import type { AppEvents } from '../app/app-events';
 import type { Vec3 } from '../math/vec3';
 import type { SceneState } from '../scene/state';
 import { fillOptions } from './select-options';
@@ -11,11 +12,10 @@ import type { ChoiceSetting, ParamValues, RangeSetting, Setting } from './settin
 import type { SwitchSetting, WriteContext } from './settings-spec';
 import { STEPS, sliderPosition, sliderValue } from './slider-scale';
 
-export interface SettingsApp {
+export interface SettingsApp extends AppEvents {
   getState(): SceneState;
   currentEye(): Vec3;
   set(params: ParamValues): Promise<void>;
-  subscribe(listener: (state: SceneState) => void): void;
 }
 
 type Reflect = (state: SceneState) => void;
@@ -24,7 +24,8 @@ type Report = (error: unknown) => void;
 const format = (setting: RangeSetting, value: number) => `${value.toFixed(setting.digits)}${setting.unit ?? ''}`;
 
 /** A row holding `input` and its label, the label first unless `labelAfter` (a switch). */
-function labelledRow(setting: Setting, input: HTMLElement, labelAfter = false): HTMLElement {
+function labelledRow(setting: Setting, input: HTMLElement, options: { labelAfter?: boolean } = {}): HTMLElement {
+  const { labelAfter = false } = options;
   const row = document.createElement('div');
   row.className = labelAfter ? 'setting switch' : 'setting';
   input.id = `setting-${setting.id}`;
@@ -82,7 +83,7 @@ function rangeControl(setting: RangeSetting, app: SettingsApp, report: Report): 
 function switchControl(setting: SwitchSetting, app: SettingsApp, report: Report): [HTMLElement, Reflect] {
   const input = document.createElement('input');
   input.type = 'checkbox';
-  const row = labelledRow(setting, input, true);
+  const row = labelledRow(setting, input, { labelAfter: true });
   input.addEventListener('change', () => {
     app.set(setting.write(input.checked)).catch(report);
   });
@@ -151,6 +152,6 @@ export function buildSettingsPanel(container: HTMLElement, app: SettingsApp, rep
     container.append(fieldset);
   }
   const reflectAll = (state: SceneState) => reflections.forEach((reflect) => reflect(state));
-  app.subscribe(reflectAll);
+  app.on('state', ({ state }) => reflectAll(state));
   reflectAll(app.getState());
 }
