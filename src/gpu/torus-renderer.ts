@@ -2,7 +2,8 @@
 // marched in straight-line code and shaded), the refine pass (the full search for the pixels the
 // march left undecided), with anti-aliasing the edge and supersampling passes, and below full
 // scale the upscale pass. Owns its uniforms, samplers, bind groups, pipelines and per-size
-// targets, all made once; a frame writes the uniforms and encodes its passes.
+// targets, all made once; a frame writes the uniforms and encodes its passes. Kept in one file
+// (near 300 lines): the passes of a frame share its targets, bind groups and timestamps.
 
 import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
 import type { FramePlan } from '../scene/frame-values';

@@ -10,8 +10,11 @@ import { assertNotBlank, readCanvas } from './images';
 import { markupReport } from './markup-guard';
 import { fixedSize, stateViolations, type ReportedState } from './valid-state';
 
-/** Below this a canvas may rightly show a single colour: the blankness check draws at 48×48. */
-const MIN_PICTURE_SIDE = 8;
+/**
+ * Below this a canvas may rightly show a single colour (a tube of 5 % of R is half a pixel wide in
+ * an 8-pixel strip, and can miss every pixel centre): the blankness check then draws at 48×48.
+ */
+const MIN_PICTURE_SIDE = 48;
 
 /** Builds the set's values in the page (NaN, -0, symbols and the rest do not survive JSON), applies it and draws. */
 export function applyInPage(page: Page, set: HostileSet): Promise<{ state: ReportedState; error: string | null }> {
