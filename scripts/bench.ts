@@ -19,6 +19,8 @@ const WARM_UP = 2;
 const SIZES = quick ? [512] : [512, 1024];
 const SOLVER_RAYS: readonly [number, number] = quick ? [1024, 1024] : [2048, 2048];
 const ANIMATION_SECONDS = quick ? 3 : 5;
+/** Fresh browsers for the start's figures: the quick run (CI's) shows that it works, the full one measures. */
+const STARTS = quick ? 1 : 3;
 
 /** The app's own first view (frozen at time 0), the torus filling the screen, and a far view. */
 const SCENES: { name: string; query: string }[] = [
@@ -165,7 +167,7 @@ type StartTimes = Partial<Record<(typeof START_MARKS)[number], number>> & { read
 /** Navigation to each start mark and to torusApp.ready, each in a browser launched afresh (cold shader cache). */
 async function measureFirstFrame(): Promise<StartTimes[]> {
   const samples: StartTimes[] = [];
-  for (let k = 0; k < 3; k++) {
+  for (let k = 0; k < STARTS; k++) {
     const fresh = await AppBrowser.start();
     try {
       const app = await fresh.open('', { waitReady: false });
@@ -253,7 +255,7 @@ try {
     const values = firstFrames.map((t) => t[name]).filter((v): v is number => v !== undefined);
     return `${median(values).toFixed(0)} ms [${values.map((v) => v.toFixed(0)).join(', ')}]`;
   };
-  console.log('\nStart, fresh browser each, from navigation (median of 3):');
+  console.log(`\nStart, fresh browser each, from navigation (median of ${STARTS}):`);
   console.log(`  GPU device ${startFigure('torus:gpu-device')}; first pipelines ${startFigure('torus:gpu-session')}`);
   console.log(`  pattern texture ${startFigure('torus:pattern')}`);
   console.log(`  first full-quality frame ${startFigure('torus:first-frame')}; torusApp.ready ${startFigure('ready')}`);
