@@ -43,25 +43,28 @@ fn worldDistance(ray: TraceRay, found: bool, t: f32) -> f32 {
 }
 
 @compute @workgroup_size(64)
-fn benchMarch(@builtin(global_invocation_id) id: vec3u) {
-  if (id.x >= u32(frame.viewportSize.x) * u32(frame.viewportSize.y)) {
+fn benchMarch(@builtin(global_invocation_id) cell: vec3u) {
+  // One row of workgroups per row of pixels.
+  let width = u32(frame.viewportSize.x);
+  if (cell.x >= width || cell.y >= u32(frame.viewportSize.y)) {
     return;
   }
-  let ray = benchRay(id.x);
+  let index = cell.y * width + cell.x;
+  let ray = benchRay(index);
   if (BENCH_CLASSIC) {
     let t = classicTorusIntersect(frame.eyeInObject * frame.majorRadius, ray.dir,
                                   vec2f(frame.majorRadius, frame.minorRadius * frame.majorRadius));
-    benchResults[id.x] = vec2f(select(-1.0, t, t > 0.0), 1.0);
+    benchResults[index] = vec2f(select(-1.0, t, t > 0.0), 1.0);
     return;
   }
   let hit = marchTorus(ray, frame.minorRadius);
-  benchResults[id.x] = vec2f(worldDistance(ray, hit.found, hit.t), 1.0);
+  benchResults[index] = vec2f(worldDistance(ray, hit.found, hit.t), 1.0);
   if (!hit.certain) {
     let slot = atomicAdd(&undecided.count, 1u);
     if (slot % BENCH_WORKGROUP == 0u) {
       atomicAdd(&undecided.workgroups, 1u);
     }
-    undecided.rays[slot] = id.x;
+    undecided.rays[slot] = index;
   }
 }
 

@@ -161,7 +161,8 @@ export class SolverBench {
     march.setPipeline(pipelines.march);
     march.setBindGroup(0, group(pipelines.march, 0, frameEntry));
     march.setBindGroup(1, group(pipelines.march, 1, marchEntries));
-    march.dispatchWorkgroups(Math.ceil(rays / WORKGROUP));
+    // One row of workgroups per row of rays: a single row of 2048² rays would pass the 65 535 limit.
+    march.dispatchWorkgroups(Math.ceil(values.viewportSize[0] / WORKGROUP), values.viewportSize[1]);
     march.end();
     if (!classic) {
       const search = encoder.beginComputePass({
