@@ -1,5 +1,6 @@
-// Row-major 3×3 rotation matrices for the torus pose: p_world = Ry(spin) · Rx(tilt) · p_object,
-// angles in degrees, right-handed (Rx turns +Y towards +Z, Ry turns +Z towards +X).
+// Row-major 3×3 rotation matrices for the torus pose, angles in degrees, right-handed (Rx turns +Y
+// towards +Z, Ry turns +Z towards +X). Spun about the world's vertical, p_world = Ry(spin) · Rx(tilt)
+// · p_object (a tilted torus precesses); spun about its own axis, p_world = Rx(tilt) · Ry(spin) · p_object.
 
 import type { Vec3 } from './vec3';
 
@@ -52,7 +53,13 @@ export function apply(m: Mat3, v: Vec3): Vec3 {
   ];
 }
 
+/** The axis the spin turns about: the torus's own (+Y of the object) or the world's vertical. */
+export const SPIN_AXES = ['torus', 'world'] as const;
+export type SpinAxis = (typeof SPIN_AXES)[number];
+
 /** The torus pose of the contract: world from object. */
-export function worldFromObject(tiltDegrees: number, spinDegrees: number): Mat3 {
-  return multiply(rotationY(spinDegrees), rotationX(tiltDegrees));
+export function worldFromObject(tiltDegrees: number, spinDegrees: number, axis: SpinAxis = 'world'): Mat3 {
+  return axis === 'world'
+    ? multiply(rotationY(spinDegrees), rotationX(tiltDegrees))
+    : multiply(rotationX(tiltDegrees), rotationY(spinDegrees));
 }

@@ -125,7 +125,7 @@ function frameView(state: SceneState, seconds: number, aspect: number): FrameVie
   return {
     eye,
     basis: cameraBasis(eye, state.target),
-    worldFromObject: worldFromObject(pose.tilt, pose.spin),
+    worldFromObject: worldFromObject(pose.tilt, pose.spin, state.spinAxis),
     light: pose.light,
   };
 }

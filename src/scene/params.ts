@@ -12,7 +12,9 @@ import {
   MAX_CANVAS_SIZE,
   MAX_COORDINATE,
   MIN_MINOR_RATIO,
+  OLDER_LINK_DEFAULTS,
   SHININESS_RANGE,
+  SPIN_AXES,
   SPEED_LIMIT,
   SOLVERS,
   VIEWS,
@@ -127,6 +129,7 @@ const PARAMS = {
   fov: spec({ key: 'fov', parse: numberIn(0.01, 170), format: formatNumber }),
   tilt: spec({ key: 'tilt', parse: parseNumber, format: formatNumber }),
   spin: spec({ key: 'spin', parse: parseNumber, format: formatNumber }),
+  spinAxis: spec({ key: 'spinAxis', parse: parseChoice(SPIN_AXES), format: formatText }),
   light: spec({ key: 'light', parse: parseLight, format: formatList }),
   lightFrame: spec({ key: 'lightFrame', parse: parseChoice(LIGHT_FRAMES), format: formatText }),
   pattern: spec({ key: 'pattern', parse: parsePattern, format: formatText }),
@@ -254,10 +257,14 @@ function validMinor(r: number, R: number): boolean {
   return r < R && r >= MIN_MINOR_RATIO * R;
 }
 
-/** Parses a query string (`?R=1&r=0.3`); the first occurrence of a name counts. */
+/**
+ * Parses a query string (`?R=1&r=0.3`); the first occurrence of a name counts. A non-empty query
+ * without `spinAxis` was written before it existed: what it left out means the defaults of then.
+ */
 export function parseQuery(query: string, base: SceneState = DEFAULT_STATE): ApplyResult {
   const params = new URLSearchParams(query);
-  return applyParams(base, params.entries());
+  const older = params.size > 0 && !params.has('spinAxis');
+  return applyParams(older ? { ...base, ...OLDER_LINK_DEFAULTS } : base, params.entries());
 }
 
 export function formatParam(name: ParamName, state: SceneState): string | null {
@@ -275,14 +282,10 @@ export function formatState(state: SceneState): Record<string, string> {
   return out;
 }
 
-/** A query string of the parameters that differ from the defaults. */
-export function formatQuery(state: SceneState, defaults: SceneState = DEFAULT_STATE): string {
-  const params = new URLSearchParams();
-  const current = formatState(state);
-  const base = formatState(defaults);
-  for (const name of PARAM_NAMES) {
-    const text = current[name];
-    if (text !== undefined && text !== base[name]) params.set(name, text);
-  }
-  return params.toString();
+/**
+ * A query string of every parameter of `state` that has a value, so that a later change of a
+ * default never changes what the link shows (a fitted camera and a page-filling canvas have none).
+ */
+export function formatQuery(state: SceneState): string {
+  return new URLSearchParams(formatState(state)).toString();
 }

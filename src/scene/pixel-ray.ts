@@ -40,7 +40,7 @@ export function pixelRay(
   const eye = resolveEye(state, width / height);
   const direction = primaryRayDir(cameraBasis(eye, state.target), i, j, width, height, state.fov);
   const pose = poseAt(state, seconds);
-  const pose3 = worldFromObject(pose.tilt, pose.spin);
+  const pose3 = worldFromObject(pose.tilt, pose.spin, state.spinAxis);
   const objectFromWorld = transpose(pose3);
   const start = scale(apply(objectFromWorld, eye), 1 / state.majorRadius);
   const dir = apply(objectFromWorld, direction);

@@ -1,7 +1,10 @@
 // The scene state: everything a picture depends on, in the units and names of the scene contract
 // (docs/scene-contract.md). Angles in degrees; radii and positions in world units.
 
+import type { SpinAxis } from '../math/rotation';
 import type { Vec3 } from '../math/vec3';
+
+export { SPIN_AXES, type SpinAxis } from '../math/rotation';
 
 /** The contract's views, then `shadow`: lit 1, facing away 0.5, in the torus's shadow 0.25. */
 export const VIEWS = ['shaded', 'normal', 'mask', 'uv', 'depth', 'shadow'] as const;
@@ -30,6 +33,8 @@ export interface SceneState {
   readonly fov: number;
   readonly tilt: number;
   readonly spin: number;
+  /** What the spin turns about: the torus's own axis, or the world's vertical (a tilted torus precesses). */
+  readonly spinAxis: SpinAxis;
   /** Direction towards the light: azimuth and elevation. */
   readonly light: readonly [number, number];
   readonly lightFrame: LightFrame;
@@ -72,7 +77,8 @@ export const DEFAULT_STATE: SceneState = {
   fov: 45,
   tilt: 28,
   spin: 20,
-  light: [30, 10],
+  spinAxis: 'torus',
+  light: [30, 30],
   lightFrame: 'object',
   pattern: 'checkered',
   texture: true,
@@ -90,6 +96,13 @@ export const DEFAULT_STATE: SceneState = {
   shininess: 40,
   shadows: true,
 };
+
+/**
+ * What a link written before links carried every parameter meant by leaving one out: the defaults
+ * it was made against (spun about the vertical, the light lower). A non-empty query without
+ * `spinAxis` is such a link.
+ */
+export const OLDER_LINK_DEFAULTS: Partial<SceneState> = { spinAxis: 'world', light: [30, 10] };
 
 /** Direction the default camera looks from, relative to the target. */
 export const DEFAULT_VIEW_DIRECTION: Vec3 = [0, 0.55, 1];

@@ -2,7 +2,15 @@
 // view would hide it); the tube slider keeps r/R within what the accuracy suite verifies, and a
 // fitted view refits to it by itself; the filter menu says what each mode does and costs.
 
-import { DEFAULT_MINOR_RATIO, FILTERS, LIGHT_FRAMES, SHININESS_RANGE, VIEWS, wrapDegrees } from '../scene/state';
+import {
+  DEFAULT_MINOR_RATIO,
+  FILTERS,
+  LIGHT_FRAMES,
+  SHININESS_RANGE,
+  SPIN_AXES,
+  VIEWS,
+  wrapDegrees,
+} from '../scene/state';
 import type { Filter, SceneState } from '../scene/state';
 import type { Common, RangeSetting, SettingGroup, SwitchSetting } from './settings-spec';
 
@@ -101,6 +109,14 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
     note: (s) => (s.animate ? null : 'Paused: the speeds show once you press Play.'),
     settings: [
       speed('spin-speed', 'Spin', 'spinSpeed'),
+      {
+        kind: 'choice',
+        id: 'spin-axis',
+        label: 'Spin about',
+        options: choices(SPIN_AXES, { torus: 'its own axis', world: 'the vertical (it wobbles)' }),
+        read: (s) => s.spinAxis,
+        write: (v) => ({ spinAxis: v }),
+      },
       speed('tilt-speed', 'Tilt', 'tiltSpeed'),
       speed('light-speed', 'Light turn', 'lightSpeed'),
     ],

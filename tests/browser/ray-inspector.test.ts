@@ -85,7 +85,18 @@ async function inspectAll(params: Record<string, string>, pixels: [number, numbe
 /** The scene as app state, for the float64 ray of src/scene/pixel-ray.ts. */
 function sceneState(scene: ReferenceScene, minorRadius = scene.minorRadius): SceneState {
   const { majorRadius, eye, target, fov, tilt, spin } = scene;
-  return { ...DEFAULT_STATE, majorRadius, minorRadius, eye, target, fov, tilt, spin, animate: false };
+  return {
+    ...DEFAULT_STATE,
+    majorRadius,
+    minorRadius,
+    eye,
+    target,
+    fov,
+    tilt,
+    spin,
+    spinAxis: scene.spinAxis ?? 'world',
+    animate: false,
+  };
 }
 
 /** Roots ahead of the eye of pixel (i, j)'s float64 quartic with the tube radius scaled by `factor`. */

@@ -72,7 +72,18 @@ function twinRay(
 
 function sceneState(scene: StressScene): SceneState {
   const { majorRadius, minorRadius, eye, target, fov, tilt, spin } = scene;
-  return { ...DEFAULT_STATE, majorRadius, minorRadius, eye, target, fov, tilt, spin, animate: false };
+  return {
+    ...DEFAULT_STATE,
+    majorRadius,
+    minorRadius,
+    eye,
+    target,
+    fov,
+    tilt,
+    spin,
+    spinAxis: scene.spinAxis ?? 'world',
+    animate: false,
+  };
 }
 
 describe('the solver on the GPU and its float32 twin', () => {

@@ -5,7 +5,7 @@
 // or its first-hit distance jumps by more than 1 %: a ray grazing a tube that float32 cannot decide.
 
 import { cameraBasis, primaryRayDir } from '../../src/scene/camera';
-import { apply, transpose, worldFromObject } from '../../src/math/rotation';
+import { apply, transpose, worldFromObject, type SpinAxis } from '../../src/math/rotation';
 import { add, dot, normalize, scale, type Vec3 } from '../../src/math/vec3';
 
 export interface ReferenceScene {
@@ -16,6 +16,8 @@ export interface ReferenceScene {
   readonly fov: number;
   readonly tilt: number;
   readonly spin: number;
+  /** What the spin turns about (default: the world's vertical). */
+  readonly spinAxis?: SpinAxis;
   readonly width: number;
   readonly height: number;
 }
@@ -78,7 +80,7 @@ export function referenceCamera(scene: ReferenceScene): {
   ray(i: number, j: number): { origin: Vec3; dir: Vec3 };
   toWorld(n: Vec3): Vec3;
 } {
-  const pose = worldFromObject(scene.tilt, scene.spin);
+  const pose = worldFromObject(scene.tilt, scene.spin, scene.spinAxis);
   const objectFromWorld = transpose(pose);
   const basis = cameraBasis(scene.eye, scene.target);
   const origin = scale(apply(objectFromWorld, scene.eye), 1 / scene.majorRadius);

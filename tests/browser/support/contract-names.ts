@@ -22,6 +22,7 @@ export const CHOICE_NAMES: Readonly<Record<string, readonly string[]>> = {
   pattern: ['checkered', 'geometric', 'waves'],
   filter: ['nearest', 'linear', 'trilinear', 'anisotropic'],
   lightFrame: ['object', 'world'],
+  spinAxis: ['torus', 'world'],
   solver: ['robust', 'classic'],
 };
 

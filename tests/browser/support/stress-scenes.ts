@@ -164,6 +164,7 @@ export function referenceSceneParams(s: ReferenceScene): Record<string, string> 
     fov: String(s.fov),
     tilt: String(s.tilt),
     spin: String(s.spin),
+    spinAxis: s.spinAxis ?? 'world',
     size: `${s.width}x${s.height}`,
   };
 }

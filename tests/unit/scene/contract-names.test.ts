@@ -5,7 +5,15 @@
 
 import { describe, expect, it } from 'vitest';
 import { PAGE_PARAM_NAMES, PARAM_NAMES, applyParams, formatState, parseQuery } from '../../../src/scene/params';
-import { BUILT_IN_PATTERNS, DEFAULT_STATE, FILTERS, LIGHT_FRAMES, SOLVERS, VIEWS } from '../../../src/scene/state';
+import {
+  BUILT_IN_PATTERNS,
+  DEFAULT_STATE,
+  FILTERS,
+  LIGHT_FRAMES,
+  SOLVERS,
+  SPIN_AXES,
+  VIEWS,
+} from '../../../src/scene/state';
 import {
   CHOICE_NAMES,
   NUMBER_NAMES,
@@ -31,6 +39,7 @@ const APP_CHOICES: Record<string, readonly string[]> = {
   pattern: BUILT_IN_PATTERNS,
   filter: FILTERS,
   lightFrame: LIGHT_FRAMES,
+  spinAxis: SPIN_AXES,
   solver: SOLVERS,
 };
 

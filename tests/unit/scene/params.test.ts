@@ -3,7 +3,15 @@
 
 import { describe, expect, it } from 'vitest';
 import { applyParams, formatQuery, formatState, parseQuery } from '../../../src/scene/params';
-import { DEFAULT_STATE, FILTERS, LIGHT_FRAMES, VIEWS, type SceneState } from '../../../src/scene/state';
+import {
+  DEFAULT_STATE,
+  FILTERS,
+  LIGHT_FRAMES,
+  OLDER_LINK_DEFAULTS,
+  SPIN_AXES,
+  VIEWS,
+  type SceneState,
+} from '../../../src/scene/state';
 import { logUniform, seededRandom, uniform, type Random } from '../../support/random';
 
 function randomState(random: Random): SceneState {
@@ -25,6 +33,7 @@ function randomState(random: Random): SceneState {
     spin: uniform(random, -720, 720),
     light: [uniform(random, -360, 360), uniform(random, -90, 90)],
     lightFrame: pick(LIGHT_FRAMES),
+    spinAxis: pick(SPIN_AXES),
     pattern: pick(['checkered', 'geometric', 'waves']),
     texture: random() < 0.5,
     view: pick(VIEWS),
@@ -48,6 +57,32 @@ describe('parseQuery', () => {
       expect(result.warnings, `seed 3 case ${k}`).toEqual([]);
       expect(result.state, `seed 3 case ${k}`).toEqual(state);
     }
+  });
+
+  it('reads a link without spinAxis as one written before it: spun about the vertical', () => {
+    expect(DEFAULT_STATE.spinAxis).toBe('torus');
+    expect(parseQuery('animate=0').state.spinAxis).toBe('world');
+    expect(parseQuery('?inspect=0.5,0.5').state.spinAxis).toBe('world');
+    expect(parseQuery('animate=0&spinAxis=torus').state.spinAxis).toBe('torus');
+    expect(parseQuery('').state.spinAxis).toBe('torus');
+  });
+
+  it('reads the light an older link left out as the default of then', () => {
+    expect(DEFAULT_STATE.light).toEqual([30, 30]);
+    expect(parseQuery('animate=0').state.light).toEqual([30, 10]);
+    expect(parseQuery('animate=0&spinAxis=world').state.light).toEqual([30, 30]);
+    expect(parseQuery('animate=0&light=5,6').state.light).toEqual([5, 6]);
+  });
+
+  it('ignores a bad spinAxis with a warning, using the default', () => {
+    const { state, warnings } = parseQuery('spinAxis=diagonal');
+    expect(state.spinAxis).toBe('torus');
+    expect(warnings.map((w) => w.name)).toEqual(['spinAxis']);
+  });
+
+  it('keeps the current spin axis in set() without one', () => {
+    const current = { ...DEFAULT_STATE, spinAxis: 'world' as const };
+    expect(applyParams(current, [['spin', '10']]).state.spinAxis).toBe('world');
   });
 
   it('reads values with Number() of the trimmed text', () => {
@@ -106,7 +141,8 @@ describe('parseQuery', () => {
     it(`ignores ${query} with a warning`, () => {
       const { state, warnings } = parseQuery(query);
       expect(warnings).toHaveLength(1);
-      expect(state[key]).toEqual(DEFAULT_STATE[key]);
+      // A query without spinAxis is an older link: what it lacks means the defaults of then.
+      expect(state[key]).toEqual({ ...DEFAULT_STATE, ...OLDER_LINK_DEFAULTS }[key]);
     });
   }
 
@@ -148,7 +184,7 @@ describe('applyParams (torusApp.set)', () => {
 
   it('formats every parameter as a string', () => {
     const formatted = formatState({ ...DEFAULT_STATE, eye: [0, 1, 2], size: { width: 64, height: 32 } });
-    expect(formatted).toMatchObject({ R: '1', eye: '0,1,2', size: '64x32', texture: '1', light: '30,10' });
+    expect(formatted).toMatchObject({ R: '1', eye: '0,1,2', size: '64x32', texture: '1', light: '30,30' });
     for (const value of Object.values(formatted)) expect(typeof value).toBe('string');
   });
 });

@@ -30,8 +30,8 @@ describe('inspect=fx,fy', () => {
   it('adds itself to a link after the scene, and leaves a link alone without one', () => {
     const page = { origin: 'http://x', pathname: '/' };
     const paused = { ...DEFAULT_STATE, animate: false };
-    expect(stateLink(page, paused, fractionParams([0.5, 0.25]))).toBe('http://x/?animate=0&inspect=0.5%2C0.25');
-    expect(stateLink(page, DEFAULT_STATE, fractionParams([0.5, 0.25]))).toBe('http://x/?inspect=0.5%2C0.25');
-    expect(stateLink(page, paused, fractionParams(null))).toBe('http://x/?animate=0');
+    const scene = stateLink(page, paused);
+    expect(stateLink(page, paused, fractionParams([0.5, 0.25]))).toBe(`${scene}&inspect=0.5%2C0.25`);
+    expect(stateLink(page, paused, fractionParams(null))).toBe(scene);
   });
 });

@@ -1,29 +1,43 @@
-// The address of a picture: only what differs from the defaults goes in the query, a default
-// picture has no query at all, and a user's own image is named as one a link cannot carry.
+// The address of a picture: every scene parameter with a value goes in the query, so that a later
+// change of a default never changes what a link shows; a user's own image is named as one a link
+// cannot carry.
 
 import { describe, expect, it } from 'vitest';
-import { parseQuery } from '../../../src/scene/params';
+import { PARAM_NAMES, parseQuery } from '../../../src/scene/params';
 import { DEFAULT_STATE } from '../../../src/scene/state';
 import { showsOwnImage, stateLink } from '../../../src/ui/url-sync';
 
 const page = { origin: 'https://example.org', pathname: '/torus-tracer/' };
 
 describe('stateLink', () => {
-  it('is the bare page for the default picture', () => {
-    expect(stateLink(page, DEFAULT_STATE)).toBe('https://example.org/torus-tracer/');
+  it('carries every scene parameter with a value, defaults included, in the table order', () => {
+    const state = { ...DEFAULT_STATE, pattern: 'waves', majorRadius: 2, animate: false, eye: [0, 1, 5] as const };
+    const query = new URL(stateLink(page, state)).searchParams;
+    expect([...query.keys()]).toEqual(PARAM_NAMES.filter((name) => name !== 'size'));
+    expect(query.get('R')).toBe('2');
+    expect(query.get('eye')).toBe('0,1,5');
+    expect(query.get('spinAxis')).toBe('torus');
+    expect(query.get('light')).toBe('30,30');
   });
 
-  it('carries only the parameters that differ from the defaults, in the table order', () => {
-    const state = { ...DEFAULT_STATE, pattern: 'waves', majorRadius: 2, animate: false, eye: [0, 1, 5] as const };
-    expect(stateLink(page, state)).toBe('https://example.org/torus-tracer/?R=2&eye=0%2C1%2C5&pattern=waves&animate=0');
+  it('leaves out what has no value: a fitted camera and a page-filling canvas', () => {
+    const query = new URL(stateLink(page, DEFAULT_STATE)).searchParams;
+    expect(query.has('eye')).toBe(false);
+    expect(query.has('size')).toBe(false);
   });
 
   it('adds the page parameters beside the scene, after it', () => {
-    const state = { ...DEFAULT_STATE, pattern: 'waves' };
-    expect(stateLink(page, state, { inspect: '0.5,0.25' })).toBe(
-      'https://example.org/torus-tracer/?pattern=waves&inspect=0.5%2C0.25',
-    );
-    expect(stateLink(page, DEFAULT_STATE, { inspect: '1,0' })).toBe('https://example.org/torus-tracer/?inspect=1%2C0');
+    const link = new URL(stateLink(page, { ...DEFAULT_STATE, pattern: 'waves' }, { inspect: '0.5,0.25' }));
+    expect([...link.searchParams.keys()].at(-1)).toBe('inspect');
+    expect(link.searchParams.get('inspect')).toBe('0.5,0.25');
+    expect(link.searchParams.get('pattern')).toBe('waves');
+  });
+
+  it('keeps its picture when a default changes', () => {
+    const state = { ...DEFAULT_STATE, spinAxis: 'world' as const, spin: 40 };
+    const query = new URL(stateLink(page, state)).search;
+    const otherDefaults = { ...DEFAULT_STATE, spinAxis: 'torus' as const, light: [50, 40] as const, tilt: 0 };
+    expect(parseQuery(query, otherDefaults).state).toEqual(state);
   });
 
   it('opens the same state it was made from', () => {
