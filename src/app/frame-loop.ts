@@ -14,8 +14,11 @@ export interface FrameSource {
   animating(): boolean;
   /** Whether this picture may be drawn below full quality while it moves (the shaded view). */
   reducible(): boolean;
-  /** Draws one loop frame at `quality`; resolves whether that was the full-quality picture. */
-  drawLoopFrame(quality: LoopQuality): Promise<boolean>;
+  /**
+   * Draws one loop frame at `quality` (`moving`: the picture is in motion, so the frame may reuse
+   * the last one's work); resolves whether that was the full-quality picture.
+   */
+  drawLoopFrame(quality: LoopQuality, moving: boolean): Promise<boolean>;
 }
 
 /** A change this soon after the last change's frame ended is part of a stream (a drag, a slider). */
@@ -78,8 +81,9 @@ export class FrameLoop {
     const now = this.now();
     const animating = this.source.animating();
     if (this.inFlight || !this.source.canDraw()) {
-      // One frame in flight; or a pipeline still being built, whose readiness asks again.
-      if (this.inFlight && (animating || this.changed || this.reducedOnScreen)) this.schedule();
+      // One frame in flight; or a pipeline still being built, whose readiness asks again. The loop
+      // never rests on a reduced picture: it waits on until it can draw the full one.
+      if (this.reducedOnScreen || (this.inFlight && (animating || this.changed))) this.schedule();
       return;
     }
     const streaming = this.changed && now - this.lastChangeFrameEnd < STREAM_MS;
@@ -98,7 +102,7 @@ export class FrameLoop {
     this.lastStart = now;
     this.lastMoving = moving;
     this.source
-      .drawLoopFrame(quality)
+      .drawLoopFrame(quality, moving)
       .then(
         (full) => (this.reducedOnScreen = !full),
         (error: unknown) => console.error(error),

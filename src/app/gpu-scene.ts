@@ -10,7 +10,7 @@ import type { Pixels } from '../gpu/canvas-readback';
 import { GpuSession, type OffscreenTarget } from '../gpu/gpu-session';
 import { resolveEye } from '../scene/frame-values';
 import { shaderVariant, variantKey, withoutAntialiasing } from '../scene/shader-variant';
-import { MAX_CANVAS_SIZE, type SceneState } from '../scene/state';
+import { MAX_CANVAS_SIZE, foldPose, type SceneState } from '../scene/state';
 import type { EventHub } from './app-events';
 import { drawCanvasFrame, type RenderedFrame } from './canvas-frame';
 import { CanvasSizer } from './canvas-sizer';
@@ -21,6 +21,12 @@ import type { Pattern, PatternLibrary } from './pattern-library';
 import { FULL_QUALITY, QualityController, type LoopQuality } from './quality-controller';
 import type { RayInspection } from './ray-inspection';
 import { ShownPattern } from './shown-pattern';
+
+/** A frame of the animation loop as shown, and the state (its pose folded in) it was drawn for. */
+export interface LoopFrame {
+  readonly pixels: Pixels;
+  readonly state: SceneState;
+}
 
 /** What the scene draws: the app's state and animated time at this moment. */
 export interface SceneSource {
@@ -33,6 +39,8 @@ export class GpuScene {
   private sizer: CanvasSizer | null = null;
   private submittedFrames = 0;
   private lastLoopQuality: LoopQuality = FULL_QUALITY;
+  /** Armed by loopFrame(): takes a copy of the next loop frame. */
+  private loopCopy: ((frame: LoopFrame) => void) | null = null;
   private readonly loop = new FrameLoop(
     {
       // A frame whose pipeline is still being built is skipped; follow() asks again once it is ready.
@@ -41,8 +49,12 @@ export class GpuScene {
       animating: () => this.state.animate && this.gpu !== null,
       // Debug views are always drawn at full quality.
       reducible: () => this.state.view === 'shaded',
-      drawLoopFrame: async (quality) => {
-        const frame = await this.render({ readPixels: false, asked: false, quality });
+      drawLoopFrame: async (quality, moving) => {
+        const copy = this.loopCopy;
+        this.loopCopy = null;
+        const drawn = foldPose(this.state, this.source.seconds());
+        const frame = await this.render({ readPixels: copy !== null, asked: false, quality, moving });
+        if (copy && frame.pixels) copy({ pixels: frame.pixels, state: drawn });
         this.lastLoopQuality = frame.quality;
         const { milliseconds, gpu } = frame;
         this.events.emit({ kind: 'frame', milliseconds, gpu, scale: frame.quality.scale });
@@ -135,6 +147,17 @@ export class GpuScene {
     return this.lastLoopQuality;
   }
 
+  /** A copy of the next frame the animation loop shows (at the drawing buffer's size), and its state. */
+  loopFrame(): Promise<LoopFrame> {
+    return new Promise((resolve) => {
+      const earlier = this.loopCopy;
+      this.loopCopy = (frame) => {
+        earlier?.(frame);
+        resolve(frame);
+      };
+    });
+  }
+
   /** Frames submitted to the GPU so far (render on demand keeps this still when idle). */
   get frameCount(): number {
     return this.submittedFrames;
@@ -163,14 +186,15 @@ export class GpuScene {
   /** Draws one frame now; resolves with its GPU milliseconds (wall time without timestamps). */
   frame(): Promise<number> {
     return this.enqueue(
-      async () => (await this.render({ readPixels: false, asked: true, quality: FULL_QUALITY })).milliseconds,
+      async () =>
+        (await this.render({ readPixels: false, asked: true, quality: FULL_QUALITY, moving: false })).milliseconds,
     );
   }
 
   /** Draws one frame and reads the canvas texture back. */
   pixels(): Promise<Pixels> {
     return this.enqueue(async () => {
-      const { pixels } = await this.render({ readPixels: true, asked: true, quality: FULL_QUALITY });
+      const { pixels } = await this.render({ readPixels: true, asked: true, quality: FULL_QUALITY, moving: false });
       if (!pixels) throw new Error('no pixels were read');
       return pixels;
     });
@@ -289,7 +313,9 @@ export class GpuScene {
 
   /** What the loop draws while the picture moves, built off the first frame's path. */
   private prepareLoopPipelines(): void {
-    void this.gpu?.renderer.preparePipeline(withoutAntialiasing(shaderVariant(this.state))).catch(() => undefined);
+    const reduced = withoutAntialiasing(shaderVariant(this.state));
+    void this.gpu?.renderer.preparePipeline(reduced).catch(() => undefined);
+    if (this.state.view === 'shaded') void this.gpu?.renderer.prepareReshade(reduced).catch(() => undefined);
   }
 
   /** The canvas's targets, made when its size or the view changes rather than in a frame. */
@@ -305,14 +331,19 @@ export class GpuScene {
    * One frame into the canvas. `asked`: through the API, always timed and at full quality, its
    * pipelines awaited; frames of the animation loop are timed only for the frame-time display.
    */
-  private async render(options: { readPixels: boolean; asked: boolean; quality: LoopQuality }): Promise<RenderedFrame> {
+  private async render(options: {
+    readPixels: boolean;
+    asked: boolean;
+    quality: LoopQuality;
+    moving: boolean;
+  }): Promise<RenderedFrame> {
     const gpu = this.ready();
     if (options.asked) await gpu.renderer.preparePipeline(shaderVariant(this.state));
     const texture = this.shown.texture;
     if (!texture) throw new Error('The renderer is not ready.');
     this.submittedFrames += 1;
     const scene = { state: this.state, seconds: this.source.seconds(), canvas: this.canvas, texture };
-    const { readPixels, quality } = options;
-    return drawCanvasFrame(gpu, scene, { readPixels, quality, timed: options.asked || this.state.stats });
+    const { readPixels, quality, moving } = options;
+    return drawCanvasFrame(gpu, scene, { readPixels, quality, moving, timed: options.asked || this.state.stats });
   }
 }

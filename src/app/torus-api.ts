@@ -28,6 +28,12 @@ export interface TorusAppApi {
     /** The render scale and anti-aliasing the animation loop drew its last frame with. */
     loopQuality(): { scale: number; antialias: boolean };
     /**
+     * Arms a copy of the next frame the animation loop shows and resolves with it: RGBA8 bytes at
+     * the drawing buffer's size (stretched as shown where it was traced smaller), and the state,
+     * pose included, it was drawn for (opened paused, it gives that pose's full-quality picture).
+     */
+    loopFrame(): Promise<Pixels & { state: Record<string, string> }>;
+    /**
      * Draws the benchmark peer, a plain page's classic solve and Lambert light over the whole
      * canvas with the current camera; its GPU milliseconds.
      */
@@ -85,6 +91,11 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
       frameCount: () => app.frameCount,
       idle: () => app.idle,
       loopQuality: () => ({ ...app.loopQuality }),
+      loopFrame: async () => {
+        await ready;
+        const { pixels, state } = await app.loopFrame();
+        return { ...pixels, state: formatState(state) };
+      },
       peerFrame: async () => {
         await ready;
         return app.withGpu((gpu, state, seconds, canvas) =>

@@ -11,7 +11,7 @@ import { applyParams, type ParamInput, type ParamWarning } from '../scene/params
 import { DEFAULT_STATE, foldPose, type SceneState } from '../scene/state';
 import { AnimationClock } from './animation-clock';
 import { EventHub, type AppEventKind, type AppEventOf, type AppEvents, type Unsubscribe } from './app-events';
-import { GpuScene } from './gpu-scene';
+import { GpuScene, type LoopFrame } from './gpu-scene';
 import type { ImageSeries } from './offscreen-pictures';
 import { PatternLibrary } from './pattern-library';
 import type { LoopQuality } from './quality-controller';
@@ -66,6 +66,12 @@ export class TorusApp implements AppEvents {
   /** The quality the animation loop drew its last frame at. */
   get loopQuality(): LoopQuality {
     return this.scene.loopQuality;
+  }
+
+  /** A copy of the next frame the animation loop shows, and its state with the camera as shown. */
+  async loopFrame(): Promise<LoopFrame> {
+    const frame = await this.scene.loopFrame();
+    return { ...frame, state: { ...frame.state, eye: resolveEye(frame.state, this.scene.aspect) } };
   }
 
   /** Frames submitted to the GPU so far (render on demand keeps this still when idle). */

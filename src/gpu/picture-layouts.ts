@@ -1,7 +1,7 @@
 // The bind-group and pipeline layouts of the torus picture's passes, made once per device: group 0
 // is shared (shaders/bindings.wgsl: frame uniforms, pattern texture, sampler); each render pass
 // has its own group 1, declared beside its entry points (primary.wgsl, refine.wgsl,
-// supersample.wgsl), with its own binding numbers, so all live in one module.
+// supersample.wgsl, reshade.wgsl), with its own binding numbers, so all live in one module.
 
 export interface PictureLayouts {
   readonly shared: GPUBindGroupLayout;
@@ -11,9 +11,12 @@ export interface PictureLayouts {
   readonly refineList: GPUBindGroupLayout;
   /** supersample.wgsl: the edge list it draws. */
   readonly supersampleInputs: GPUBindGroupLayout;
+  /** reshade.wgsl: the distances of the last anti-aliased frame. */
+  readonly reshadeInputs: GPUBindGroupLayout;
   readonly primary: GPUPipelineLayout;
   readonly refine: GPUPipelineLayout;
   readonly supersample: GPUPipelineLayout;
+  readonly reshade: GPUPipelineLayout;
 }
 
 export function createPictureLayouts(device: GPUDevice): PictureLayouts {
@@ -38,6 +41,10 @@ export function createPictureLayouts(device: GPUDevice): PictureLayouts {
     label: 'PictureLayouts.supersampleInputs',
     entries: [{ binding: 2, visibility: VERTEX, buffer: { type: 'read-only-storage' } }],
   });
+  const reshadeInputs = device.createBindGroupLayout({
+    label: 'PictureLayouts.reshadeInputs',
+    entries: [{ binding: 3, visibility: FRAGMENT, texture: { sampleType: 'unfilterable-float' } }],
+  });
   const layout = (label: string, group1: GPUBindGroupLayout) =>
     device.createPipelineLayout({ label: `PictureLayouts.${label}`, bindGroupLayouts: [shared, group1] });
   return {
@@ -45,8 +52,10 @@ export function createPictureLayouts(device: GPUDevice): PictureLayouts {
     primaryList,
     refineList,
     supersampleInputs,
+    reshadeInputs,
     primary: layout('primary', primaryList),
     refine: layout('refine', refineList),
     supersample: layout('supersample', supersampleInputs),
+    reshade: layout('reshade', reshadeInputs),
   };
 }

@@ -1,6 +1,6 @@
 // The targets of one picture size, owned by the renderer and made on first use: the refine list
 // (pixels the march left undecided; every frame), the anti-aliasing targets (each pixel's
-// distance and the edge list; anti-aliased frames only) and the scaled picture (frames of the
+// distance and the edge list; anti-aliased frames only, the distances kept for reshaded frames) and the scaled picture (frames of the
 // animation loop drawn below full scale only). A scale changes the viewport, never the sizes.
 
 import type { PixelRect } from '../scene/screen-bound';
@@ -37,6 +37,7 @@ export class AntialiasTargets {
   readonly box: GPUBuffer;
   readonly edgeGroup: GPUBindGroup;
   readonly supersampleGroup: GPUBindGroup;
+  readonly reshadeGroup: GPUBindGroup;
 
   constructor(device: GPUDevice, width: number, height: number, layouts: TargetLayouts) {
     this.distance = device.createTexture({
@@ -70,6 +71,11 @@ export class AntialiasTargets {
       label: 'AntialiasTargets.supersampleGroup',
       layout: layouts.picture.supersampleInputs,
       entries: [{ binding: 2, resource: { buffer: this.edgeList } }],
+    });
+    this.reshadeGroup = device.createBindGroup({
+      label: 'AntialiasTargets.reshadeGroup',
+      layout: layouts.picture.reshadeInputs,
+      entries: [{ binding: 3, resource: this.distanceView }],
     });
   }
 
@@ -130,6 +136,8 @@ export class RenderTargets {
   readonly refineList: GPUBuffer;
   readonly primaryGroup: GPUBindGroup;
   readonly refineGroup: GPUBindGroup;
+  /** The geometry (FramePlan.geometry) of the whole picture the distances hold; null for none. */
+  heldDistances: string | null = null;
   private antialiasTargets: AntialiasTargets | null = null;
   private scaledTarget: ScaledTarget | null = null;
   private readonly boxData = new Uint32Array(4);

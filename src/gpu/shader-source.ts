@@ -13,6 +13,7 @@ import primary from '../../shaders/primary.wgsl?raw';
 import refine from '../../shaders/refine.wgsl?raw';
 import shading from '../../shaders/shading.wgsl?raw';
 import supersample from '../../shaders/supersample.wgsl?raw';
+import reshade from '../../shaders/reshade.wgsl?raw';
 import torusMarch from '../../shaders/torus-march.wgsl?raw';
 import torusQuartic from '../../shaders/torus-quartic.wgsl?raw';
 import torusSearch from '../../shaders/torus-search.wgsl?raw';
@@ -68,6 +69,7 @@ export const RENDER_SHADER_PARTS: readonly ShaderPart[] = [
   part('primary.wgsl', primary),
   part('refine.wgsl', refine),
   part('supersample.wgsl', supersample),
+  part('reshade.wgsl', reshade),
 ];
 
 /** Anti-aliasing edge pass: lists the blocks with edge pixels for the supersampling pass. */

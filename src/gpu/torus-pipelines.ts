@@ -1,8 +1,9 @@
 // The torus picture's pipelines, one set per shader variant, built once when a state first needs
 // them: primary (the march, one ray per pixel; with anti-aliasing it also writes each pixel's
 // distance), refine (the full search for the pixels the march left undecided) and, with
-// anti-aliasing, supersample (the listed edge blocks, 8 rays per pixel). The shaded view renders
-// through the sRGB view of its target, the debug views through the plain one.
+// anti-aliasing, supersample (the listed edge blocks, 8 rays per pixel); apart, for the animation
+// loop, reshade (a moving frame shaded on the last anti-aliased frame's distances). The shaded
+// view renders through the sRGB view of its target, the debug views through the plain one.
 
 import { overrideConstants, variantKey, type ShaderVariant } from '../scene/shader-variant';
 import type { PictureLayouts } from './picture-layouts';
@@ -26,6 +27,8 @@ export interface PictureFormats {
 export class TorusPipelines {
   private readonly pending = new Map<string, Promise<VariantPipelines>>();
   private readonly built = new Map<string, VariantPipelines>();
+  private readonly reshadePending = new Map<string, Promise<GPURenderPipeline>>();
+  private readonly reshadeBuilt = new Map<string, GPURenderPipeline>();
 
   constructor(
     private readonly device: GPUDevice,
@@ -53,9 +56,42 @@ export class TorusPipelines {
     return pending;
   }
 
+  /** The reshade pipeline of `variant`, once built. */
+  reshade(variant: ShaderVariant): GPURenderPipeline | undefined {
+    return this.reshadeBuilt.get(variantKey(variant));
+  }
+
+  prepareReshade(variant: ShaderVariant): Promise<GPURenderPipeline> {
+    const key = variantKey(variant);
+    let pending = this.reshadePending.get(key);
+    if (!pending) {
+      const format = this.format(variant);
+      const constants = pipelineConstants(this.shader, overrideConstants(variant));
+      pending = this.device
+        .createRenderPipelineAsync({
+          label: `TorusPipelines.reshade(${key})`,
+          layout: this.layouts.reshade,
+          vertex: { module: this.module, entryPoint: 'fullscreenVertex', constants },
+          fragment: { module: this.module, entryPoint: 'reshadeMain', targets: [{ format }], constants },
+          primitive: { topology: 'triangle-list' },
+        })
+        .then((pipeline) => {
+          this.reshadeBuilt.set(key, pipeline);
+          return pipeline;
+        });
+      pending.catch(() => this.reshadePending.delete(key));
+      this.reshadePending.set(key, pending);
+    }
+    return pending;
+  }
+
+  private format(variant: ShaderVariant): GPUTextureFormat {
+    return variant.view === 'shaded' ? this.formats.srgb : this.formats.plain;
+  }
+
   private async build(variant: ShaderVariant, key: string): Promise<VariantPipelines> {
     const constants = pipelineConstants(this.shader, overrideConstants(variant));
-    const format = variant.view === 'shaded' ? this.formats.srgb : this.formats.plain;
+    const format = this.format(variant);
     const colour: GPUColorTargetState[] = variant.aa ? [{ format }, { format: DISTANCE_FORMAT }] : [{ format }];
     const pipeline = (
       name: string,

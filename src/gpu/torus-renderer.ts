@@ -1,7 +1,8 @@
 // The torus picture of one frame: the primary pass (every pixel of the torus's screen bound
 // marched in straight-line code and shaded), the refine pass (the full search for the pixels the
 // march left undecided), with anti-aliasing the edge and supersampling passes, and below full
-// scale the upscale pass. Owns its uniforms, samplers, bind groups, pipelines and per-size
+// scale the upscale pass; for a moving frame whose surface has not moved, the reshade pass alone.
+// Owns its uniforms, samplers, bind groups, pipelines and per-size
 // targets, all made once; a frame writes the uniforms and encodes its passes. Kept in one file
 // (near 300 lines): the passes of a frame share its targets, bind groups and timestamps.
 
@@ -84,6 +85,56 @@ export class TorusRenderer {
 
   isReady(variant: ShaderVariant): boolean {
     return this.pipelines.get(variant) !== undefined;
+  }
+
+  /** Builds the reshade pipeline of `variant` (the animation loop's, built off the first frame's path). */
+  async prepareReshade(variant: ShaderVariant): Promise<void> {
+    await this.pipelines.prepareReshade(variant);
+  }
+
+  /**
+   * Whether `plan` can be drawn by the reshade pass alone into a `width`×`height` output: its
+   * pipeline is built and the last anti-aliased frame of that size had the same geometry.
+   */
+  canReshade(plan: FramePlan, width: number, height: number): boolean {
+    const held = this.targets.get(`${width}x${height}`)?.heldDistances;
+    return plan.scale >= 1 && held === plan.geometry && this.pipelines.reshade(plan.variant) !== undefined;
+  }
+
+  /** `plan` shaded on the distances its geometry's last anti-aliased frame found (see canReshade). */
+  encodeReshade(
+    encoder: GPUCommandEncoder,
+    output: GPUTexture,
+    plan: FramePlan,
+    pattern: GPUTexture,
+    timestamps?: FrameTimestamps,
+  ): void {
+    const pipeline = this.pipelines.reshade(plan.variant);
+    const targets = this.targetsFor(output.width, output.height);
+    if (!pipeline || targets.heldDistances !== plan.geometry) throw new Error('TorusRenderer: nothing to reshade');
+    writeFrameUniforms(this.uniformData, {
+      ...plan.values,
+      pixelOrigin: [0, 0],
+      targetSize: [plan.size.width, plan.size.height],
+    });
+    this.device.queue.writeBuffer(this.uniformBuffer, 0, this.uniformData);
+    const [r, g, b, a] = plan.clear;
+    const pass = encoder.beginRenderPass({
+      label: 'TorusRenderer.reshade',
+      colorAttachments: [
+        { view: this.view(output, this.formats.srgb), loadOp: 'clear', storeOp: 'store', clearValue: { r, g, b, a } },
+      ],
+      ...passTimestamps(timestamps, { first: true, last: true }),
+    });
+    const box = plan.rect;
+    if (box.width > 0 && box.height > 0) {
+      pass.setPipeline(pipeline);
+      pass.setBindGroup(0, this.bindGroup(pattern, plan.filter));
+      pass.setBindGroup(1, targets.antialias().reshadeGroup);
+      pass.setScissorRect(box.x, box.y, box.width, box.height);
+      pass.draw(3);
+    }
+    pass.end();
   }
 
   /** The sampler of a filter mode (the ray inspector samples the pattern as the picture does). */
@@ -186,6 +237,12 @@ export class TorusRenderer {
     refine.setBindGroup(1, targets.refineGroup);
     refine.drawIndirect(targets.refineList, 0);
     refine.end();
+
+    if (antialiased) {
+      // The distances now hold this frame's geometry, unless it was only a band of the picture.
+      const whole = area.width === plan.size.width && area.height === plan.size.height && !scaled;
+      targets.heldDistances = whole ? plan.geometry : null;
+    }
 
     if (pipelines.supersample) {
       const aa = targets.antialias();

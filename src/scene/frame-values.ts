@@ -52,6 +52,12 @@ export interface FramePlan {
   /** What a miss writes in this view (RGBA; linear light in the shaded view, else as stored). */
   readonly clear: readonly [number, number, number, number];
   readonly filter: Filter;
+  /**
+   * What the surface's place on screen depends on (camera, torus, pose, traced size, solver):
+   * frames with the same geometry find the same hit at every pixel. A torus spun about its own
+   * axis stands where it was whatever the spin.
+   */
+  readonly geometry: string;
 }
 
 /** The traced size of a `width`×`height` drawing buffer at render scale `scale` (at least 1×1). */
@@ -92,7 +98,15 @@ export function framePlan(
     rect,
     clear: missColour(state),
     filter: state.filter,
+    geometry: geometryOf(state, seconds, view.eye, width, height),
   };
+}
+
+function geometryOf(state: SceneState, seconds: number, eye: Vec3, width: number, height: number): string {
+  const pose = poseAt(state, seconds);
+  const spin = state.spinAxis === 'world' ? pose.spin : 0;
+  const { majorRadius, minorRadius, target, fov, solver, spinAxis } = state;
+  return JSON.stringify([majorRadius, minorRadius, eye, target, fov, pose.tilt, spinAxis, spin, width, height, solver]);
 }
 
 /** What a pixel whose ray misses shows, per view: linear light when shaded, else as stored. */

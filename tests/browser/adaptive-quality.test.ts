@@ -62,6 +62,56 @@ describe('adaptive quality', () => {
     await fresh.page.close();
   });
 
+  it("leaves the fresh load's picture after Pause, wherever in the turn it is clicked (20 moments)", async () => {
+    // The frame-time readout on, as a user has it (its timed frames end later); a window in which
+    // nothing covers the canvas, so that its screenshot is the picture alone.
+    const desktop = { width: 1280, height: 800 };
+    const playing = await session.open(`size=${SIZE}&spinAxis=torus&stats=1`, desktop);
+    const reference = await session.open(`size=${SIZE}&spinAxis=torus&animate=0`, desktop);
+    const frames = () => playing.page.evaluate(() => window.torusApp.debug.frameCount());
+    for (let k = 0; k < 20; k++) {
+      // A page in the background gets no animation frames: each page is brought forward to work.
+      await playing.page.bringToFront();
+      if (k > 0) await playing.page.click('#pause');
+      // A different number of loop frames each time, so that the click falls at other moments of a frame.
+      await waitForFrames(playing.page, await frames(), 1 + (k % 4));
+      await playing.page.click('#pause');
+      await waitForIdle(playing.page);
+      const paused = await shownCanvas(playing.page);
+      const state = await playing.page.evaluate(() => window.torusApp.state());
+      expect(state.animate, `moment ${k}`).toBe('0');
+      await reference.page.bringToFront();
+      await reference.page.evaluate((s) => window.torusApp.set(s), state);
+      await waitForIdle(reference.page);
+      const fresh = await shownCanvas(reference.page);
+      expect(Buffer.from(paused).equals(Buffer.from(fresh)), `moment ${k}: spin ${state.spin}`).toBe(true);
+    }
+    expect(playing.problems).toEqual([]);
+    await Promise.all([playing.page.close(), reference.page.close()]);
+  });
+
+  it("shows each moving frame of a torus turning about its own axis as its pose's still picture, but for the edges", async () => {
+    const page = (await session.open(`size=${SIZE}&spinAxis=torus`)).page;
+    const psnr = await page.evaluate(async () => {
+      const t = window.torusApp;
+      const frames = [];
+      for (let k = 0; k < 3; k++) frames.push(await t.debug.loopFrame());
+      const result = [];
+      for (const moving of frames) {
+        await t.set({ ...moving.state, animate: '0' });
+        const still = await t.pixels();
+        let squares = 0;
+        for (let i = 0; i < still.data.length; i += 4)
+          for (let c = 0; c < 3; c++) squares += ((still.data[i + c] ?? 0) - (moving.data[i + c] ?? 0)) ** 2;
+        result.push(10 * Math.log10((255 * 255 * 3 * still.width * still.height) / Math.max(squares, 1e-9)));
+      }
+      return result;
+    });
+    // Half-size frames stretched are about 32 dB; a frame of another pose or spin far less.
+    for (const db of psnr) expect(db).toBeGreaterThan(36);
+    await page.close();
+  });
+
   it('never reduces a debug view', async () => {
     await app.page.evaluate(() => window.torusApp.set({ view: 'normal', animate: '1' }));
     // A shaded frame already in flight may still land; after two more, every frame is the normal view's.

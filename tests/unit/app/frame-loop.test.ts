@@ -17,14 +17,16 @@ function harness(options: { animating?: boolean; reducible?: boolean } = {}) {
   let now = 0;
   const callbacks: (() => void)[] = [];
   const drawn: LoopQuality[] = [];
+  const moving: boolean[] = [];
   const pending: (() => void)[] = [];
-  const state = { animating: options.animating ?? false };
+  const state = { animating: options.animating ?? false, canDraw: true };
   const source: FrameSource = {
-    canDraw: () => true,
+    canDraw: () => state.canDraw,
     animating: () => state.animating,
     reducible: () => options.reducible ?? true,
-    drawLoopFrame: (quality) => {
+    drawLoopFrame: (quality, inMotion) => {
       drawn.push(quality);
+      moving.push(inMotion);
       return new Promise<boolean>((done) => pending.push(() => done(quality.scale >= 1 && quality.antialias)));
     },
   };
@@ -39,6 +41,7 @@ function harness(options: { animating?: boolean; reducible?: boolean } = {}) {
   return {
     loop,
     drawn,
+    moving,
     state,
     controller,
     /** Moves the clock and runs the animation frames scheduled so far. */
@@ -119,6 +122,45 @@ describe('FrameLoop', () => {
       const reduced = h.drawn.some((q) => q.scale < 1 || !q.antialias);
       expect(reduced, `reducible ${reducible}`).toBe(reducible);
     }
+  });
+
+  it('tells the source which frames are in motion: the animation, not a lone change', async () => {
+    const h = harness({ animating: true });
+    h.loop.request();
+    for (let k = 0; k < 3; k++) {
+      await h.tick();
+      await h.finish();
+    }
+    h.state.animating = false;
+    await h.tick(1000);
+    h.loop.request();
+    await h.tick();
+    await h.finish();
+    expect(h.moving).toEqual([true, true, true, false]);
+  });
+
+  it('never rests on a reduced picture: it waits for what it needs to draw the full one', async () => {
+    const h = harness({ animating: true });
+    h.loop.request();
+    for (let k = 0; k < 8; k++) {
+      await h.tick(FRAME_BUDGET_MS * 3);
+      await h.finish();
+    }
+    expect(h.drawn.at(-1)?.scale).toBeLessThan(1);
+    // Motion stops while the full picture's pipeline is not ready.
+    h.state.animating = false;
+    h.state.canDraw = false;
+    const before = h.drawn.length;
+    for (let k = 0; k < 20; k++) await h.tick();
+    expect(h.drawn.length).toBe(before);
+    expect(h.loop.idle).toBe(false);
+    h.state.canDraw = true;
+    for (let k = 0; k < 20; k++) {
+      await h.tick();
+      await h.finish();
+    }
+    expect(h.drawn.slice(before)).toEqual([FULL_QUALITY]);
+    expect(h.loop.idle).toBe(true);
   });
 
   it('runs queued tasks one at a time, in order, whether earlier ones failed or not', async () => {
