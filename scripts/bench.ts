@@ -4,7 +4,8 @@
 // rounds in one page, printed beside the peer: a plain page's classic closed-form solve and
 // Lambert light over the whole canvas (torusApp.debug.peerFrame()), what most WebGPU and WebGL
 // tori do. Then what anti-aliasing and shadows cost, the solver alone against the classic solver
-// in compute passes, the animation loop's frame rate in a 1280×800 window, the time from
+// in compute passes, the moving picture (frame rate and PSNR against the still picture, beside a
+// trivial pass and the peer) in a 1280×800 window and on a phone, the time from
 // navigation to the first frame in fresh browsers, and the gzipped JS. Writes tests/output/bench.json.
 
 import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -12,6 +13,8 @@ import { resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { AppBrowser } from '../tools/browser/app-browser';
 import { DIST } from '../tools/browser/static-server';
+import { measureFirstUse } from './bench/first-use';
+import { MOVING_CASES, measureMoving, type MovingResult } from './bench/moving-picture';
 
 const quick = process.argv.includes('--quick');
 const ROUNDS = quick ? 5 : 15;
@@ -22,9 +25,9 @@ const ANIMATION_SECONDS = quick ? 3 : 5;
 /** Fresh browsers for the start's figures: the quick run (CI's) shows that it works, the full one measures. */
 const STARTS = quick ? 1 : 3;
 
-/** The app's own first view (frozen at time 0), the torus filling the screen, and a far view. */
+/** The app's own first view (frozen at time 0: a query without spinAxis would be an older link), the torus filling the screen, and a far view. */
 const SCENES: { name: string; query: string }[] = [
-  { name: 'default', query: '' },
+  { name: 'default', query: 'spinAxis=torus' },
   { name: 'close-up', query: 'eye=0.3,0.55,1.2&target=0.3,0.2,0' },
   { name: 'far', query: 'eye=0,1000,1732&fov=0.08' },
 ];
@@ -126,39 +129,6 @@ async function measureSolvers(session: AppBrowser) {
   };
 }
 
-/** Frames the animation loop submits over a few seconds in a 1280×800 window, and its render scale. */
-async function measureAnimation(session: AppBrowser, deviceScaleFactor: number) {
-  const app = await session.open('stats=1', { width: 1280, height: 800, deviceScaleFactor });
-  const result = await app.page.evaluate(async (seconds) => {
-    const t = window.torusApp;
-    const canvas = document.querySelector('canvas');
-    // Let the controller settle (its quality unchanged over 8 frames, at most 20 s), then count.
-    const settling = performance.now();
-    let last = JSON.stringify(t.debug.loopQuality());
-    let since = t.debug.frameCount();
-    while (performance.now() - settling < 20_000) {
-      await new Promise((done) => requestAnimationFrame(done));
-      const now = JSON.stringify(t.debug.loopQuality());
-      if (now !== last) {
-        last = now;
-        since = t.debug.frameCount();
-      } else if (t.debug.frameCount() - since >= 8) break;
-    }
-    const start = t.debug.frameCount();
-    const started = performance.now();
-    await new Promise((done) => setTimeout(done, seconds * 1000));
-    const frames = t.debug.frameCount() - start;
-    return {
-      fps: frames / ((performance.now() - started) / 1000),
-      quality: t.debug.loopQuality(),
-      canvas: [canvas?.width ?? 0, canvas?.height ?? 0],
-    };
-  }, ANIMATION_SECONDS);
-  if (app.problems.length > 0) throw new Error(app.problems.join('\n'));
-  await app.page.close();
-  return { deviceScaleFactor, ...result };
-}
-
 /** The start's performance marks (src/app/torus-app.ts and gpu-scene.ts), in the order they come. */
 const START_MARKS = ['torus:gpu-device', 'torus:gpu-session', 'torus:pattern', 'torus:first-frame'] as const;
 
@@ -238,15 +208,39 @@ try {
   console.log(`  classic ${solvers.classicMs.toFixed(2)} ms`);
   console.log(`  ours' throughput ÷ classic's: ${solvers.throughputRatio.toFixed(2)}`);
 
-  const animation = [];
-  for (const dpr of [1, 2]) animation.push(await measureAnimation(session, dpr));
+  const moving: MovingResult[] = [];
+  for (const c of quick ? MOVING_CASES.slice(0, 1) : MOVING_CASES)
+    moving.push(await measureMoving(session, c, ANIMATION_SECONDS));
   console.log(
-    `\nAnimation, default settings, 1280×800 window, frames submitted over ${ANIMATION_SECONDS} s (wall clock):`,
+    `\nMoving picture, default settings, 1280×800 window unless named: loop frames on screen per second over ${ANIMATION_SECONDS} s once its quality settled (wall clock, no copy armed);`,
   );
-  for (const a of animation) {
+  console.log(
+    'PSNR: RGB bytes of the whole canvas, 10 loop frames (debug.loopFrame()) against the full-quality picture of the same state, median (worst).',
+  );
+  console.log('Beside it, in the same page: a trivial pass (clearing alone) and the peer, one per animation frame.');
+  console.log('Targets: ratio 1 ≥ 20 fps at ≥ 36 dB; ratio 2 and the phone ≥ 15 fps at ≥ 33 dB.\n');
+  console.log('| case | canvas | fps | loop quality | PSNR dB | trivial pass fps | peer fps |');
+  console.log('|---|---|---:|---|---:|---:|---:|');
+  for (const m of moving) {
+    const quality = `scale ${m.quality.scale.toFixed(2)}${m.quality.antialias ? '' : ', no AA'}`;
     console.log(
-      `  device pixel ratio ${a.deviceScaleFactor}: canvas ${a.canvas.join('×')}, ${a.fps.toFixed(1)} fps, loop at scale ${a.quality.scale.toFixed(2)}${a.quality.antialias ? '' : ', anti-aliasing deferred'}`,
+      `| ${m.name} | ${m.canvas.join('×')} | ${m.fps.toFixed(1)} | ${quality} | ${m.psnrMedian.toFixed(1)} (${m.psnrWorst.toFixed(1)}) | ${m.trivialFps.toFixed(1)} | ${m.peerFps.toFixed(1)} |`,
     );
+  }
+
+  const firstUse = quick ? [] : await measureFirstUse(session);
+  if (!quick) {
+    console.log(
+      "\nA control's first use (the full run only): set() to the end of the first frame showing it, 944×750, time frozen, page open 10 s;",
+    );
+    console.log('against the same change made again. Target: first ≤ again + 100 ms.\n');
+    console.log('| change | first ms | again ms | first − again |');
+    console.log('|---|---:|---:|---:|');
+    for (const u of firstUse) {
+      console.log(
+        `| ${u.name} | ${u.firstMs.toFixed(0)} | ${u.againMs.toFixed(0)} | ${(u.firstMs - u.againMs).toFixed(0)} |`,
+      );
+    }
   }
 
   const firstFrames = await measureFirstFrame();
@@ -266,7 +260,7 @@ try {
   mkdirSync(output, { recursive: true });
   writeFileSync(
     resolve(output, 'bench.json'),
-    `${JSON.stringify({ browser: version, quick, rounds: ROUNDS, warmUp: WARM_UP, frames, solvers, animation, firstFrames, js }, null, 2)}\n`,
+    `${JSON.stringify({ browser: version, quick, rounds: ROUNDS, warmUp: WARM_UP, frames, solvers, moving, firstUse, firstFrames, js }, null, 2)}\n`,
   );
   console.log(`\nWrote tests/output/bench.json`);
 } finally {

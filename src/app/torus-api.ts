@@ -38,6 +38,8 @@ export interface TorusAppApi {
      * canvas with the current camera; its GPU milliseconds.
      */
     peerFrame(): Promise<number>;
+    /** Draws a pass that only clears the canvas (the floor of any frame); its GPU milliseconds. */
+    trivialFrame(): Promise<number>;
     /**
      * Intersects every pixel ray of the current camera at width×height with one solver, alone;
      * with `results`, also each ray's world distance (-1 a miss) and whether the march decided it.
@@ -101,6 +103,10 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
         return app.withGpu((gpu, state, seconds, canvas) =>
           gpu.diagnostics.peerFrame(frameValues(state, seconds, canvas.width, canvas.height)),
         );
+      },
+      trivialFrame: async () => {
+        await ready;
+        return app.withGpu((gpu) => gpu.diagnostics.trivialFrame());
       },
       benchSolver: async (width, height, solver, options = {}) => {
         await ready;

@@ -1,10 +1,10 @@
-// Benchmark and diagnostic passes, never part of a frame, each made on first use: the peer (the
-// plain classic-solver page's one pass), the solver alone in compute passes, and a shader check
+// Benchmark and diagnostic passes, never part of a frame, each made on first use: the trivial pass
+// (clearing alone: the floor of any frame), the peer (the plain classic-solver page's one pass), the solver alone in compute passes, and a shader check
 // that compiles WGSL as the app does. The peer's and the solver bench's code load on first use.
 
 import type { FrameValues } from '../scene/frame-values';
 import type { Solver } from '../scene/state';
-import type { FrameTimestamps } from './frame-timer';
+import { passTimestamps, type FrameTimestamps } from './frame-timer';
 import type { GpuContext } from './gpu-context';
 import type { PeerRenderer } from './peer-renderer';
 import { ShaderCompileError, assembleShader, compileShader, type ShaderPart } from './shader-source';
@@ -34,6 +34,20 @@ export class GpuDiagnostics {
     const frame = await this.submitTimed((encoder, output, timestamps) =>
       peer.encode(encoder, output.createView(), values, timestamps),
     );
+    return frame.milliseconds;
+  }
+
+  /** The floor of a frame: a pass that only clears the canvas; its milliseconds. */
+  async trivialFrame(): Promise<number> {
+    const frame = await this.submitTimed((encoder, output, timestamps) => {
+      const view = output.createView();
+      const pass = encoder.beginRenderPass({
+        label: 'GpuDiagnostics.trivial',
+        colorAttachments: [{ view, loadOp: 'clear', storeOp: 'store', clearValue: { r: 0, g: 0, b: 0, a: 1 } }],
+        ...passTimestamps(timestamps),
+      });
+      pass.end();
+    });
     return frame.milliseconds;
   }
 

@@ -1,0 +1,59 @@
+// A control's first use against the same change made again: from set() to the end of the first
+// frame that shows it (torusApp.frame(), which waits for the change's pipelines), time frozen,
+// the page open 10 s first. Each change is made, undone, then made again.
+
+import type { AppBrowser } from '../../tools/browser/app-browser';
+
+/** The changes the first-use target names, from the defaults, each with what undoes it. */
+export const CHANGES: readonly { name: string; change: Record<string, string>; undo: Record<string, string> }[] = [
+  { name: 'Texture off', change: { texture: '0' }, undo: { texture: '1' } },
+  { name: 'Shadows off', change: { shadows: '0' }, undo: { shadows: '1' } },
+  { name: 'Highlights off', change: { specular: '0' }, undo: { specular: '1' } },
+  { name: 'Anti-aliasing off', change: { aa: '0' }, undo: { aa: '1' } },
+  { name: 'Filtering linear', change: { filter: 'linear' }, undo: { filter: 'nearest' } },
+  { name: 'Filtering trilinear', change: { filter: 'trilinear' }, undo: { filter: 'nearest' } },
+  { name: 'Filtering anisotropic', change: { filter: 'anisotropic' }, undo: { filter: 'nearest' } },
+  { name: 'View normal', change: { view: 'normal' }, undo: { view: 'shaded' } },
+  { name: 'View mask', change: { view: 'mask' }, undo: { view: 'shaded' } },
+  { name: 'View uv', change: { view: 'uv' }, undo: { view: 'shaded' } },
+  { name: 'View depth', change: { view: 'depth' }, undo: { view: 'shaded' } },
+  { name: 'View shadow', change: { view: 'shadow' }, undo: { view: 'shaded' } },
+  { name: 'r/R 0.01 (thin tube)', change: { r: '0.01' }, undo: { r: '0.4' } },
+  { name: 'Pattern waves', change: { pattern: 'waves' }, undo: { pattern: 'checkered' } },
+  { name: 'Pattern geometric', change: { pattern: 'geometric' }, undo: { pattern: 'checkered' } },
+];
+
+export interface FirstUse {
+  readonly name: string;
+  readonly firstMs: number;
+  readonly againMs: number;
+}
+
+/** Every change in one fresh page at 944×750 (the desktop picture), time frozen. */
+export async function measureFirstUse(session: AppBrowser): Promise<FirstUse[]> {
+  const app = await session.open('size=944x750&animate=0&spinAxis=torus', { width: 1280, height: 800 });
+  await new Promise((done) => setTimeout(done, 10_000));
+  const times = (await app.page.evaluate(
+    `(async (changes) => {
+      const t = window.torusApp;
+      const timed = async (params) => {
+        const started = performance.now();
+        await t.set(params);
+        await t.frame();
+        return performance.now() - started;
+      };
+      const out = [];
+      for (const c of changes) {
+        const firstMs = await timed(c.change);
+        await timed(c.undo);
+        const againMs = await timed(c.change);
+        await timed(c.undo);
+        out.push({ name: c.name, firstMs, againMs });
+      }
+      return out;
+    })(${JSON.stringify(CHANGES)})`,
+  )) as FirstUse[];
+  if (app.problems.length > 0) throw new Error(app.problems.join('\n'));
+  await app.page.close();
+  return times;
+}
