@@ -73,7 +73,8 @@ describe('golden images', () => {
   });
 
   it('matches the README screenshot (docs/screenshot.png, the default view)', async () => {
-    const { app, image } = await render('size=720x440&animate=0');
+    // spinAxis named: a query without it is an older link, with the defaults of then.
+    const { app, image } = await render('size=720x440&animate=0&spinAxis=torus');
     expectGolden('readme-screenshot', image, resolve(ROOT_DIR, 'docs/screenshot.png'));
     await app.page.close();
   });
