@@ -17,6 +17,8 @@ export interface RenderedFrame extends FrameResult {
   readonly quality: LoopQuality;
   /** The picture is the full-quality one (what frame() and a fresh load draw). */
   readonly full: boolean;
+  /** It was shaded on an earlier frame's distances (its cost says nothing of `quality`'s). */
+  readonly reused: boolean;
 }
 
 /** What one canvas frame shows: the state at animated time `seconds`, with `texture`. */
@@ -43,7 +45,7 @@ export async function drawCanvasFrame(
         (encoder, output, timestamps) => gpu.renderer.encodeReshade(encoder, output, still, texture, timestamps),
         { readPixels: options.readPixels, timed: options.timed },
       );
-      return { ...frame, quality: RESHADED, full: false };
+      return { ...frame, quality: RESHADED, full: false, reused: true };
     }
   }
   const quality = options.quality.antialias || gpu.renderer.isReady(reduced) ? options.quality : FULL_QUALITY;
@@ -53,5 +55,6 @@ export async function drawCanvasFrame(
     (encoder, output, timestamps) => gpu.renderer.encode(encoder, output, drawn, texture, { timestamps }),
     { readPixels: options.readPixels, timed: options.timed },
   );
-  return { ...frame, quality, full: quality.scale >= 1 && variantKey(drawn.variant) === variantKey(full) };
+  const isFull = quality.scale >= 1 && variantKey(drawn.variant) === variantKey(full);
+  return { ...frame, quality, full: isFull, reused: false };
 }

@@ -7,6 +7,12 @@
 
 import { FULL_QUALITY, type LoopQuality, type QualityController } from './quality-controller';
 
+/**
+ * What a loop frame drew: the full-quality picture, a reduced one at `quality`, or one that reused
+ * an earlier frame's work (whose cost says nothing about what `quality` costs).
+ */
+export type LoopFrameKind = 'full' | 'reduced' | 'reused';
+
 export interface FrameSource {
   /** There is something to draw (a device, a texture, a ready pipeline). */
   canDraw(): boolean;
@@ -16,9 +22,9 @@ export interface FrameSource {
   reducible(): boolean;
   /**
    * Draws one loop frame at `quality` (`moving`: the picture is in motion, so the frame may reuse
-   * the last one's work); resolves whether that was the full-quality picture.
+   * an earlier one's work); resolves with what it drew.
    */
-  drawLoopFrame(quality: LoopQuality, moving: boolean): Promise<boolean>;
+  drawLoopFrame(quality: LoopQuality, moving: boolean): Promise<LoopFrameKind>;
 }
 
 /** A change this soon after the last change's frame ended is part of a stream (a drag, a slider). */
@@ -34,6 +40,7 @@ export class FrameLoop {
   private lastChangeFrameEnd = Number.NEGATIVE_INFINITY;
   private lastStart = Number.NEGATIVE_INFINITY;
   private lastMoving = false;
+  private lastReused = false;
   private reducedOnScreen = false;
   private serial: Promise<unknown> = Promise.resolve();
   private queued = 0;
@@ -94,7 +101,8 @@ export class FrameLoop {
     }
     if (!animating && !this.changed && !settling) return;
     const moving = (animating || streaming) && this.source.reducible();
-    if (moving && this.lastMoving) this.quality.record(now - this.lastStart);
+    // The controller learns what its levels cost, so a frame that reused work is not counted.
+    if (moving && this.lastMoving && !this.lastReused) this.quality.record(now - this.lastStart);
     const quality = moving ? this.quality.current : FULL_QUALITY;
     const fromChange = this.changed;
     this.changed = false;
@@ -104,7 +112,10 @@ export class FrameLoop {
     this.source
       .drawLoopFrame(quality, moving)
       .then(
-        (full) => (this.reducedOnScreen = !full),
+        (kind) => {
+          this.reducedOnScreen = kind !== 'full';
+          this.lastReused = kind === 'reused';
+        },
         (error: unknown) => console.error(error),
       )
       .finally(() => {

@@ -58,7 +58,7 @@ export class GpuScene {
         this.lastLoopQuality = frame.quality;
         const { milliseconds, gpu } = frame;
         this.events.emit({ kind: 'frame', milliseconds, gpu, scale: frame.quality.scale });
-        return frame.full;
+        return frame.full ? 'full' : frame.reused ? 'reused' : 'reduced';
       },
     },
     new QualityController(window.devicePixelRatio || 1),

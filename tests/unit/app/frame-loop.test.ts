@@ -4,7 +4,7 @@
 // frame once motion stops.
 
 import { describe, expect, it } from 'vitest';
-import { FrameLoop, type FrameSource } from '../../../src/app/frame-loop';
+import { FrameLoop, type FrameSource, type LoopFrameKind } from '../../../src/app/frame-loop';
 import {
   FRAME_BUDGET_MS,
   FULL_QUALITY,
@@ -19,7 +19,7 @@ function harness(options: { animating?: boolean; reducible?: boolean } = {}) {
   const drawn: LoopQuality[] = [];
   const moving: boolean[] = [];
   const pending: (() => void)[] = [];
-  const state = { animating: options.animating ?? false, canDraw: true };
+  const state = { animating: options.animating ?? false, canDraw: true, reusing: false };
   const source: FrameSource = {
     canDraw: () => state.canDraw,
     animating: () => state.animating,
@@ -27,7 +27,8 @@ function harness(options: { animating?: boolean; reducible?: boolean } = {}) {
     drawLoopFrame: (quality, inMotion) => {
       drawn.push(quality);
       moving.push(inMotion);
-      return new Promise<boolean>((done) => pending.push(() => done(quality.scale >= 1 && quality.antialias)));
+      const kind = state.reusing && inMotion ? 'reused' : quality.scale >= 1 && quality.antialias ? 'full' : 'reduced';
+      return new Promise<LoopFrameKind>((done) => pending.push(() => done(kind)));
     },
   };
   const controller = new QualityController(1);
@@ -155,6 +156,27 @@ describe('FrameLoop', () => {
     expect(h.drawn.length).toBe(before);
     expect(h.loop.idle).toBe(false);
     h.state.canDraw = true;
+    for (let k = 0; k < 20; k++) {
+      await h.tick();
+      await h.finish();
+    }
+    expect(h.drawn.slice(before)).toEqual([FULL_QUALITY]);
+    expect(h.loop.idle).toBe(true);
+  });
+
+  it('does not teach the controller from frames that reused work, and redraws the full picture after them', async () => {
+    const h = harness({ animating: true });
+    h.state.reusing = true;
+    h.loop.request();
+    // Slow frames that reused work: the controller's level stays where it was.
+    for (let k = 0; k < 8; k++) {
+      await h.tick(FRAME_BUDGET_MS * 3);
+      await h.finish();
+    }
+    expect(h.controller.current).toEqual(FULL_QUALITY);
+    h.state.animating = false;
+    h.state.reusing = false;
+    const before = h.drawn.length;
     for (let k = 0; k < 20; k++) {
       await h.tick();
       await h.finish();
