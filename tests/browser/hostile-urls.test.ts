@@ -64,6 +64,15 @@ const DEFAULT_NAMES: ReportedState = {
   shadows: '1',
 };
 
+/**
+ * The defaults a page URL's values fall back to: a query that names no spinAxis is an older link,
+ * spun about the vertical (the contract's "Older links"); one that names it gets today's default.
+ */
+const urlDefaults = (entries: readonly TextEntry[]): ReportedState => ({
+  ...DEFAULT_NAMES,
+  spinAxis: entries.some(([name]) => name === 'spinAxis') ? 'torus' : 'world',
+});
+
 const tally = { run: 0, passed: 0 };
 
 /** A set as readable text: long strings shortened. */
@@ -178,7 +187,8 @@ describe('hostile URL parameters', () => {
           entries: [...new URLSearchParams(window.location.search)],
         }));
         found.push(...stateViolations(outcome.state));
-        found.push(...nameMismatches(outcome.state, expectedNames(DEFAULT_NAMES, firstOfEach(outcome.entries))));
+        const entries = firstOfEach(outcome.entries);
+        found.push(...nameMismatches(outcome.state, expectedNames(urlDefaults(entries), entries)));
         if (index % PIXEL_CHECK_EVERY === 0) found.push(...(await pictureProblems(app.page, outcome.state)).problems);
         found.push(...(await watch.news()));
       } catch (error) {
