@@ -23,6 +23,7 @@ struct Frame {
   background: vec3f,       // linear; what a miss shows (the shaded pass clears to it too)
   pixelOrigin: vec2f,      // where the render target's pixel (0, 0) lies in that picture
   targetSize: vec2f,       // the render pass's viewport in pixels (the picture, or a band of it)
+  cutNormal: vec3f,        // the cut plane's unit normal in the torus frame: dot(p, n) ≤ 0 is kept
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;

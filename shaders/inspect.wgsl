@@ -19,7 +19,7 @@ fn allRoots(ray: TraceRay, rho: f32, q: TorusQuartic) -> array<f32, 5> {
   let tolerance = 2.0 * (STEP_TOLERANCE * rho + STEP_FLOOR);
   var a = q.lo;
   var fa = torusSample(ray, q.lo, rho, q.coefficients);
-  if (q.lo > ray.tMin) {
+  if (q.loOnBounds) {
     fa.x = max(fa.x, 0.0);
   }
   if (fa.x == 0.0) {
@@ -72,7 +72,7 @@ fn inspectMain() {
   let point = floor(inspectPixel.xy) + 0.5;
   let ray = pictureRay(point);
   let rho = frame.minorRadius;
-  let q = torusQuartic(ray, rho);
+  let q = torusQuartic(ray, rho, frame.cutNormal);
   let march = marchPicture(ray);
   let search = searchPicture(ray);
   var hit = search;
@@ -85,9 +85,9 @@ fn inspectMain() {
 
   // The surface record and the light at the hit, as shadeHit computes them.
   let hitPos = ray.origin + hit.t * ray.dir;
-  let normal = torusNormal(hitPos);
+  let normal = torusNormal(hitPos, rho);
   let facing = select(normal, -normal, dot(normal, ray.dir) > 0.0);
-  let angles = torusAngles(hitPos);
+  let angles = torusAngles(hitPos, rho);
   let uv = torusUv(angles);
   let size = vec2f(textureDimensions(patternTexture, 0));
   let texel = fract(uv * frame.textureRepeat) * size;
@@ -97,7 +97,7 @@ fn inspectMain() {
   }
   var lit = 1.0;
   if (SHADOWS || VIEW == VIEW_SHADOW) {
-    lit = lightReaches(hitPos, facing, frame.lightInObject, rho);
+    lit = lightReaches(hitPos, facing, frame.lightInObject, rho, frame.cutNormal);
   }
   let facingAway = dot(facing, frame.lightInObject) <= 0.0;
   let diffuse = (1.0 - frame.ambient) * max(dot(facing, frame.lightInObject), 0.0) * lit;

@@ -47,7 +47,7 @@ fn marchPicture(ray: TraceRay) -> MarchHit {
     let hit = classicHit(ray);
     return MarchHit(hit.found, hit.t, true);
   }
-  return marchTorus(ray, frame.minorRadius);
+  return marchTorus(ray, frame.minorRadius, frame.cutNormal);
 }
 
 // The full search, or the classic baseline.
@@ -55,7 +55,7 @@ fn searchPicture(ray: TraceRay) -> TorusHit {
   if (CLASSIC_SOLVER) {
     return classicHit(ray);
   }
-  return searchTorus(ray, frame.minorRadius);
+  return searchTorus(ray, frame.minorRadius, frame.cutNormal);
 }
 
 fn missSample() -> PixelSample {
@@ -79,7 +79,7 @@ fn pick(found: bool, hit: PixelSample, miss: PixelSample) -> PixelSample {
 // with explicit gradients from ray differentials (no seam where u or v wraps, mip level and
 // anisotropy from the true footprint; `footprint` is the sample's width in pixels).
 fn patternColour(ray: TraceRay, hitPos: vec3f, normal: vec3f, distance: f32, footprint: f32) -> vec3f {
-  let uv = torusUv(torusAngles(hitPos)) * frame.textureRepeat;
+  let uv = torusUv(torusAngles(hitPos, frame.minorRadius)) * frame.textureRepeat;
   if (NEAREST_TEXELS) {
     let size = vec2i(textureDimensions(patternTexture, 0));
     let texel = min(vec2i(fract(uv) * vec2f(size)), size - 1);
@@ -88,8 +88,8 @@ fn patternColour(ray: TraceRay, hitPos: vec3f, normal: vec3f, distance: f32, foo
   let differentials = primaryRayDifferentials(ray.dir, frame.viewportSize, vec2f(frame.tanHalfFovX, frame.tanHalfFovY),
                                               frame.cameraRight, frame.cameraUp, frame.cameraForward);
   let scale = footprint * frame.textureRepeat;
-  let uvDx = torusUvChange(hitPos, surfaceStep(distance, ray.dir, differentials.dx, normal)) * scale;
-  let uvDy = torusUvChange(hitPos, surfaceStep(distance, ray.dir, differentials.dy, normal)) * scale;
+  let uvDx = torusUvChange(hitPos, surfaceStep(distance, ray.dir, differentials.dx, normal), frame.minorRadius) * scale;
+  let uvDy = torusUvChange(hitPos, surfaceStep(distance, ray.dir, differentials.dy, normal), frame.minorRadius) * scale;
   return textureSampleGrad(patternTexture, patternSampler, uv, uvDx, uvDy).rgb;
 }
 
@@ -106,9 +106,9 @@ fn shadeHit(ray: TraceRay, hit: TorusHit, footprint: f32) -> PixelSample {
     return pick(hit.found, PixelSample(vec3f(world / (world + 1.0)), true, distance), miss);
   }
   if (VIEW == VIEW_UV) {
-    return pick(hit.found, PixelSample(vec3f(torusUv(torusAngles(hitPos)), 0.0), true, distance), miss);
+    return pick(hit.found, PixelSample(vec3f(torusUv(torusAngles(hitPos, frame.minorRadius)), 0.0), true, distance), miss);
   }
-  let normal = torusNormal(hitPos);
+  let normal = torusNormal(hitPos, frame.minorRadius);
   if (VIEW == VIEW_NORMAL) {
     return pick(hit.found, PixelSample(0.5 * (frame.worldFromObject * normal) + 0.5, true, distance), miss);
   }
@@ -116,7 +116,7 @@ fn shadeHit(ray: TraceRay, hit: TorusHit, footprint: f32) -> PixelSample {
   let facing = select(normal, -normal, dot(normal, ray.dir) > 0.0);
   var lit = 1.0;
   if (SHADOWS || VIEW == VIEW_SHADOW) {
-    lit = lightReaches(hitPos, facing, frame.lightInObject, frame.minorRadius);
+    lit = lightReaches(hitPos, facing, frame.lightInObject, frame.minorRadius, frame.cutNormal);
   }
   if (VIEW == VIEW_SHADOW) {
     let away = dot(facing, frame.lightInObject) <= 0.0;

@@ -57,7 +57,7 @@ fn benchMarch(@builtin(global_invocation_id) cell: vec3u) {
     benchResults[index] = vec2f(select(-1.0, t, t > 0.0), 1.0);
     return;
   }
-  let hit = marchTorus(ray, frame.minorRadius);
+  let hit = marchTorus(ray, frame.minorRadius, frame.cutNormal);
   benchResults[index] = vec2f(worldDistance(ray, hit.found, hit.t), 1.0);
   if (!hit.certain) {
     let slot = atomicAdd(&undecided.count, 1u);
@@ -75,6 +75,6 @@ fn benchSearch(@builtin(global_invocation_id) id: vec3u) {
   }
   let index = undecidedRays.rays[id.x];
   let ray = benchRay(index);
-  let hit = searchTorus(ray, frame.minorRadius);
+  let hit = searchTorus(ray, frame.minorRadius, frame.cutNormal);
   benchResults[index] = vec2f(worldDistance(ray, hit.found, hit.t), 0.0);
 }

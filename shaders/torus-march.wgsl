@@ -31,7 +31,7 @@ fn marchStep(m: March, end: f32, forward: bool, ray: TraceRay, rho: f32, c: vec3
     stride = select(-1.0, 1.0, newton >= 0.0) * max(abs(newton), abs(m.value.y));
   }
   let x = min(m.x + stride, end);
-  return March(x, torusSample(ray, x, rho, c), quarticSlope(x, c), left);
+  return March(x, torusSample(ray, x, rho, c), torusSlope(ray, x, rho, c), left);
 }
 
 // Whether an undecided rightward march in a convex piece will meet a root: the quadratic model at
@@ -52,15 +52,14 @@ fn marchEnd(m: March, tolerance: f32) -> f32 {
 // The steps of the two marches are written out, as a pipeline cannot loop without paying for
 // the loop; src/scene/solver-constants.ts states the same counts (MARCH_STEPS, MARCH_STEPS_AFTER)
 // for the CPU twin, and a unit test holds the two together.
-fn marchTorus(ray: TraceRay, rho: f32) -> MarchHit {
-  let q = torusQuartic(ray, rho);
+fn marchTorus(ray: TraceRay, rho: f32, keep: vec3f) -> MarchHit {
+  let q = torusQuartic(ray, rho, keep);
   let c = q.coefficients;
-  let tolerance = STEP_TOLERANCE * rho + STEP_FLOOR;
 
   // The first convex piece, rightwards from lo; where the bounds cut the ray F ≥ 0 by
   // construction, so a negative value there is rounding.
   let start = torusSample(ray, q.lo, rho, c);
-  let first0 = March(q.lo, vec2f(select(start.x, max(start.x, 0.0), q.lo > ray.tMin), start.y), quarticSlope(q.lo, c), false);
+  let first0 = March(q.lo, vec2f(select(start.x, max(start.x, 0.0), q.loOnBounds), start.y), torusSlope(ray, q.lo, rho, c), false);
   let first1 = marchStep(first0, q.cut0, true, ray, rho, c);
   let first2 = marchStep(first1, q.cut0, true, ray, rho, c);
   let first3 = marchStep(first2, q.cut0, true, ray, rho, c);
@@ -70,10 +69,11 @@ fn marchTorus(ray: TraceRay, rho: f32) -> MarchHit {
   // Then from the end of the concave piece: leftwards if the root is in it (F ≤ 0 there), else
   // rightwards through the last convex piece, to hi.
   let atEnd = torusSample(ray, q.cut1, rho, c);
-  let concaveRoot = select(atEnd.x, max(atEnd.x, 0.0), q.cut1 == q.hi) <= 0.0;
+  let endOnBounds = q.cut1 == q.hi && q.hiOnBounds;
+  let concaveRoot = select(atEnd.x, max(atEnd.x, 0.0), endOnBounds) <= 0.0;
   let end = select(q.hi, q.cut1, concaveRoot);
   let forward = !concaveRoot;
-  let last0 = March(q.cut1, vec2f(select(atEnd.x, max(atEnd.x, 0.0), q.cut1 == q.hi), atEnd.y), quarticSlope(q.cut1, c), false);
+  let last0 = March(q.cut1, vec2f(select(atEnd.x, max(atEnd.x, 0.0), endOnBounds), atEnd.y), torusSlope(ray, q.cut1, rho, c), false);
   let last1 = marchStep(last0, end, forward, ray, rho, c);
   let last2 = marchStep(last1, end, forward, ray, rho, c);
   let last = marchStep(last2, end, forward, ray, rho, c);
@@ -81,15 +81,17 @@ fn marchTorus(ray: TraceRay, rho: f32) -> MarchHit {
 
   // Converged: the next Newton step is within the tolerance; a rightward march that stepped onto
   // the root (F ≤ 0 by rounding) has reached it.
-  let doneFirst = abs(first.value.x) <= tolerance * abs(first.slope) || first.value.x <= 0.0;
-  let doneLast = abs(last.value.x) <= tolerance * abs(last.slope) || (forward && last.value.x <= 0.0);
+  let toleranceFirst = stepTolerance(ray, first.x, rho);
+  let toleranceLast = stepTolerance(ray, last.x, rho);
+  let doneFirst = abs(first.value.x) <= toleranceFirst * abs(first.slope) || first.value.x <= 0.0;
+  let doneLast = abs(last.value.x) <= toleranceLast * abs(last.slope) || (forward && last.value.x <= 0.0);
   let inFirst = !leftFirst;
   let decided = select(leftLast || doneLast, doneFirst, inFirst);
   let guess = select(!forward || marchGuess(last, c), marchGuess(first, c), inFirst);
   let found = q.bounded && select(!leftLast, true, inFirst) && (decided || guess);
-  // Starting inside the tube (F < 0 at the eye), the first root is where the ray leaves it:
-  // the full search handles that.
-  let inside = start.x < 0.0 && q.lo <= ray.tMin;
-  return MarchHit(found, select(marchEnd(last, tolerance), marchEnd(first, tolerance), inFirst),
+  // Starting inside the tube (F < 0 at the eye, or where the cut starts the ray), the first root
+  // is where the ray leaves it: the full search handles that.
+  let inside = start.x < 0.0 && !q.loOnBounds;
+  return MarchHit(found, select(marchEnd(last, toleranceLast), marchEnd(first, toleranceFirst), inFirst),
                   !q.bounded || (decided && !inside));
 }

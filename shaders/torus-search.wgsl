@@ -17,11 +17,10 @@ override GRAZING_HIT: f32 = 1e-3;
 // b itself (fb = F(b)).
 fn pieceRoot(ray: TraceRay, rho: f32, c: vec3f, a: f32, b: f32, fb: vec2f, sigma: f32, dir: f32, x0: f32,
              f0: vec2f) -> vec2f {
-  let tolerance = STEP_TOLERANCE * rho + STEP_FLOOR;
   var x = x0;
   var f = f0;
   for (var i = 0; i < ROOT_ITERATIONS; i++) {
-    let slope = quarticSlope(x, c);
+    let slope = torusSlope(ray, x, rho, c);
     if (dir > 0.0 && slope * sigma >= 0.0) {
       return vec2f(0.0, x);
     }
@@ -36,7 +35,7 @@ fn pieceRoot(ray: TraceRay, rho: f32, c: vec3f, a: f32, b: f32, fb: vec2f, sigma
       x = max(x, a);
     }
     f = torusSample(ray, x, rho, c);
-    if (step <= tolerance || f.x * sigma <= 0.0 || (dir < 0.0 && x <= a)) {
+    if (step <= stepTolerance(ray, x, rho) || f.x * sigma <= 0.0 || (dir < 0.0 && x <= a)) {
       return vec2f(1.0, x);
     }
   }
@@ -55,18 +54,18 @@ fn pieceSigma(k: i32) -> f32 {
 }
 
 // F at the end `b` of a piece: where the bounds cut the ray F ≥ 0, so a negative value at hi is
-// rounding next to a root, and counts as 0.
+// rounding next to a root, and counts as 0 (not where the cut ends the ray: F < 0 is real there).
 fn pieceEndSample(ray: TraceRay, q: TorusQuartic, b: f32, rho: f32) -> vec2f {
   var fb = torusSample(ray, b, rho, q.coefficients);
-  if (b == q.hi) {
+  if (b == q.hi && q.hiOnBounds) {
     fb.x = max(fb.x, 0.0);
   }
   return fb;
 }
 
-// Smallest t > ray.tMin with ray.origin + t·ray.dir on the torus.
-fn searchTorus(ray: TraceRay, rho: f32) -> TorusHit {
-  let q = torusQuartic(ray, rho);
+// Smallest t > ray.tMin with ray.origin + t·ray.dir on the torus (on its kept half, with the cut).
+fn searchTorus(ray: TraceRay, rho: f32, keep: vec3f) -> TorusHit {
+  let q = torusQuartic(ray, rho, keep);
   if (!q.bounded) {
     return TORUS_MISS;
   }
@@ -74,7 +73,7 @@ fn searchTorus(ray: TraceRay, rho: f32) -> TorusHit {
   // rounding next to a root, so it counts as 0, a root at that end.
   var a = q.lo;
   var fa = torusSample(ray, q.lo, rho, q.coefficients);
-  if (q.lo > ray.tMin) {
+  if (q.loOnBounds) {
     fa.x = max(fa.x, 0.0);
   }
   for (var piece = 0; piece < 3; piece++) {

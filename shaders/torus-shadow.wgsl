@@ -10,8 +10,10 @@
 //   F(p + t·l) = t⁴ + 4u·t³ + (4u² + 2k - 4α)·t² + (4uk - 8β)·t + F(p),  F(p) = 0,
 //   u = p·l, k = |p|² + 1 - rho², α = |l.xz|², β = p.xz·l.xz.
 // G(0) = ∇F·l is 8·s·rho·(n·l) for the outward normal n: negative when the eye is inside the tube
-// and its side faces the light, which the torus then always blocks.
-fn lightReaches(hitPos: vec3f, normal: vec3f, toLight: vec3f, rho: f32) -> f32 {
+// and its side faces the light, which the torus then always blocks. With the cut, only the part of
+// the light ray in the kept half can block it: G ≤ 0 somewhere on (0, T), T where the ray leaves
+// that half, which on a cubic means G(0) ≤ 0, G(T) ≤ 0, or a local minimum ≤ 0 before T.
+fn lightReaches(hitPos: vec3f, normal: vec3f, toLight: vec3f, rho: f32, keep: vec3f) -> f32 {
   let u = dot(hitPos, toLight);
   let k = dot(hitPos, hitPos) + 1.0 - rho * rho;
   let g2 = 4.0 * u;
@@ -21,6 +23,12 @@ fn lightReaches(hitPos: vec3f, normal: vec3f, toLight: vec3f, rho: f32) -> f32 {
   let spread = g2 * g2 - 3.0 * g1;
   let turn = (sqrt(max(spread, 0.0)) - g2) * (1.0 / 3.0);
   let least = ((turn + g2) * turn + g1) * turn + g0;
-  let blocked = g0 <= 0.0 || (spread > 0.0 && turn > 0.0 && least <= 0.0);
+  var blocked = g0 <= 0.0 || (spread > 0.0 && turn > 0.0 && least <= 0.0);
+  if (CUT) {
+    let leaves = keptSpan(hitPos, toLight, keep).y;
+    let atLeave = ((leaves + g2) * leaves + g1) * leaves + g0;
+    blocked = g0 <= 0.0 || (leaves < 3.4e38 && atLeave <= 0.0) ||
+              (spread > 0.0 && turn > 0.0 && turn < leaves && least <= 0.0);
+  }
   return select(1.0, 0.0, blocked || dot(normal, toLight) <= 0.0);
 }

@@ -97,7 +97,7 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
           gpu.diagnostics.benchSolver(
             frameValues(state, seconds, width, height),
             solver,
-            shaderVariant(state).factoredField,
+            shaderVariant(state),
             options.results ?? false,
           ),
         );

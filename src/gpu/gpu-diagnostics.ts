@@ -3,6 +3,7 @@
 // that compiles WGSL as the app does. The peer's and the solver bench's code load on first use.
 
 import type { FrameValues } from '../scene/frame-values';
+import type { SolverField } from '../scene/shader-variant';
 import type { Solver } from '../scene/state';
 import type { FrameTimestamps } from './frame-timer';
 import type { GpuContext } from './gpu-context';
@@ -41,13 +42,13 @@ export class GpuDiagnostics {
   async benchSolver(
     values: FrameValues,
     solver: Solver,
-    factoredField: boolean,
+    field: SolverField,
     readResults = false,
   ): Promise<SolverBenchResult> {
     this.solverBench ??= import('./solver-bench').then(({ SolverBench }) =>
       SolverBench.create(this.context.device, this.context.timestamps),
     );
-    return (await this.solverBench).run(values, solver, factoredField, readResults);
+    return (await this.solverBench).run(values, solver, field, readResults);
   }
 
   /** Compiles WGSL parts on this device; the errors as `file:line:column: ...`, none if it compiles. */

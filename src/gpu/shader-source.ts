@@ -13,6 +13,7 @@ import primary from '../../shaders/primary.wgsl?raw';
 import refine from '../../shaders/refine.wgsl?raw';
 import shading from '../../shaders/shading.wgsl?raw';
 import supersample from '../../shaders/supersample.wgsl?raw';
+import torusCut from '../../shaders/torus-cut.wgsl?raw';
 import torusMarch from '../../shaders/torus-march.wgsl?raw';
 import torusQuartic from '../../shaders/torus-quartic.wgsl?raw';
 import torusSearch from '../../shaders/torus-search.wgsl?raw';
@@ -44,6 +45,7 @@ export const part = (file: string, code: string): ShaderPart => ({ file: `shader
 /** The solver: the quartic's set-up, the straight-line march and the full search. */
 export const SOLVER_PARTS: readonly ShaderPart[] = [
   part('camera-ray.wgsl', cameraRay),
+  part('torus-cut.wgsl', torusCut),
   part('torus-quartic.wgsl', torusQuartic),
   part('torus-march.wgsl', torusMarch),
   part('torus-search.wgsl', torusSearch),
@@ -98,6 +100,7 @@ export const FULLSCREEN_PART = part('fullscreen.wgsl', fullscreen);
 /** The camera ray of a pixel and the classic solver, for the benchmark's peer page. */
 export const CLASSIC_PARTS: readonly ShaderPart[] = [
   part('camera-ray.wgsl', cameraRay),
+  part('torus-cut.wgsl', torusCut),
   part('classic-torus.wgsl', classicTorus),
 ];
 

@@ -6,6 +6,7 @@
 
 import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
 import type { FrameValues } from '../scene/frame-values';
+import type { SolverField } from '../scene/shader-variant';
 import { SOLVER_CONSTANTS } from '../scene/solver-constants';
 import type { Solver } from '../scene/state';
 import { FrameTimer } from './frame-timer';
@@ -74,14 +75,16 @@ export class SolverBench {
     return new SolverBench(device, module, shader, timestamps);
   }
 
-  private pipeline(solver: Solver, factoredField: boolean): Promise<BenchPipelines> {
-    const key = `${solver}/${factoredField ? 'factored' : 'quartic'}`;
+  private pipeline(solver: Solver, field: SolverField): Promise<BenchPipelines> {
+    const key = `${solver}/${field.factoredField ? 'factored' : field.fatTube ? 'fat' : 'quartic'}${field.cut ? '+cut' : ''}`;
     let pending = this.pipelines.get(key);
     if (!pending) {
       const constants = pipelineConstants(this.shader, {
         ...SOLVER_CONSTANTS,
         BENCH_CLASSIC: solver === 'classic' ? 1 : 0,
-        FACTORED_FIELD: factoredField ? 1 : 0,
+        FACTORED_FIELD: field.factoredField ? 1 : 0,
+        FAT_TUBE: field.fatTube ? 1 : 0,
+        CUT: field.cut ? 1 : 0,
       });
       const make = (entryPoint: string) =>
         this.device.createComputePipelineAsync({
@@ -120,18 +123,13 @@ export class SolverBench {
   }
 
   /** Intersects the rays of `values` (viewportSize gives their count) with `solver`. */
-  async run(
-    values: FrameValues,
-    solver: Solver,
-    factoredField: boolean,
-    readResults: boolean,
-  ): Promise<SolverBenchResult> {
+  async run(values: FrameValues, solver: Solver, field: SolverField, readResults: boolean): Promise<SolverBenchResult> {
     const rays = values.viewportSize[0] * values.viewportSize[1];
     const { results, list, readback } = this.buffersFor(rays);
     writeFrameUniforms(this.uniformData, values);
     this.device.queue.writeBuffer(this.uniforms, 0, this.uniformData);
     this.device.queue.writeBuffer(list, 0, LIST_HEADER);
-    const pipelines = await this.pipeline(solver, factoredField);
+    const pipelines = await this.pipeline(solver, field);
     const group = (pipeline: GPUComputePipeline, index: number, entries: GPUBindGroupEntry[]) =>
       this.device.createBindGroup({ layout: pipeline.getBindGroupLayout(index), entries });
     const frameEntry = [{ binding: 0, resource: { buffer: this.uniforms } }];

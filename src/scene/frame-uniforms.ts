@@ -26,9 +26,10 @@ export const FRAME_FIELDS = {
   background: { offset: 176, type: 'vec3f' },
   pixelOrigin: { offset: 192, type: 'vec2f' },
   targetSize: { offset: 200, type: 'vec2f' },
+  cutNormal: { offset: 208, type: 'vec3f' },
 } as const satisfies Record<string, { offset: number; type: FieldType }>;
 
-export const FRAME_SIZE = 208;
+export const FRAME_SIZE = 224;
 
 export type FrameFieldName = keyof typeof FRAME_FIELDS;
 

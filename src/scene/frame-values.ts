@@ -5,6 +5,7 @@
 import { apply, transpose, worldFromObject, type Mat3 } from '../math/rotation';
 import { fromAzimuthElevation, type Vec3 } from '../math/vec3';
 import { cameraBasis, fittedEye, traceFrame, type CameraBasis } from './camera';
+import { cutNormal } from './cut-plane';
 import type { FrameFieldValues } from './frame-uniforms';
 import { ALBEDO, AMBIENT, BACKGROUND, textureRepeat } from './look';
 import { torusScreenRect, type PixelRect } from './screen-bound';
@@ -155,5 +156,6 @@ function valuesOf(state: SceneState, view: FrameView, width: number, height: num
     background: BACKGROUND,
     pixelOrigin: [0, 0],
     targetSize: [width, height],
+    cutNormal: cutNormal(trace.eyeInObject, trace.up),
   };
 }

@@ -11,6 +11,7 @@ import {
   LIGHT_FRAMES,
   MAX_CANVAS_SIZE,
   MAX_COORDINATE,
+  MAX_MINOR_RATIO,
   MIN_MINOR_RATIO,
   SHININESS_RANGE,
   SPEED_LIMIT,
@@ -121,7 +122,7 @@ function spec<K extends keyof SceneState>(s: ParamSpec<K>): ParamSpec<K> {
 /** URL name → parameter. Names are case-sensitive, as in the contract. */
 const PARAMS = {
   R: spec({ key: 'majorRadius', parse: numberIn(1e-4, 1e4), format: formatNumber }),
-  r: spec({ key: 'minorRadius', parse: numberIn(0, 1e4, { maxExclusive: true }), format: formatNumber }),
+  r: spec({ key: 'minorRadius', parse: numberIn(0, MAX_MINOR_RATIO * 1e4), format: formatNumber }),
   eye: spec({ key: 'eye', parse: parsePoint, format: (v) => (v ? formatList(v) : null) }),
   target: spec({ key: 'target', parse: parsePoint, format: formatList }),
   fov: spec({ key: 'fov', parse: numberIn(0.01, 170), format: formatNumber }),
@@ -144,6 +145,7 @@ const PARAMS = {
   specular: spec({ key: 'specular', parse: parseSwitch, format: formatSwitch }),
   shininess: spec({ key: 'shininess', parse: numberIn(...SHININESS_RANGE), format: formatNumber }),
   shadows: spec({ key: 'shadows', parse: parseSwitch, format: formatSwitch }),
+  cut: spec({ key: 'cut', parse: parseSwitch, format: formatSwitch }),
 } as const;
 
 export type ParamName = keyof typeof PARAMS;
@@ -203,8 +205,8 @@ export function paramWarning(name: string, value: string | null, reason: string,
 
 /**
  * Applies named values on top of `base`. Bad values are skipped with a warning; afterwards the
- * cross-parameter rules hold: `r < R` and `r ≥ 1e-4·R` (else `r` falls back), `eye ≠ target`
- * (else both fall back).
+ * cross-parameter rules hold: `1e-4·R ≤ r ≤ 3·R` (else `r` falls back), `eye ≠ target` (else both
+ * fall back).
  */
 export function applyParams(base: SceneState, input: Iterable<readonly [string, unknown]>): ApplyResult {
   const warnings: ParamWarning[] = [];
@@ -235,9 +237,9 @@ function enforceInvariants(state: SceneState, base: SceneState, warnings: ParamW
   let result = state;
   const R = result.majorRadius;
   const r = result.minorRadius;
-  if (!(r < R && r >= MIN_MINOR_RATIO * R)) {
+  if (!validMinor(r, R)) {
     const fallback = validMinor(base.minorRadius, R) ? base.minorRadius : DEFAULT_MINOR_RATIO * R;
-    const reason = `must satisfy ${MIN_MINOR_RATIO}·R ≤ r < R with R=${R}`;
+    const reason = `must satisfy ${MIN_MINOR_RATIO}·R ≤ r ≤ ${MAX_MINOR_RATIO}·R with R=${R}`;
     warnings.push(paramWarning('r', String(r), reason, String(fallback)));
     result = { ...result, minorRadius: fallback };
   }
@@ -251,7 +253,7 @@ function enforceInvariants(state: SceneState, base: SceneState, warnings: ParamW
 }
 
 function validMinor(r: number, R: number): boolean {
-  return r < R && r >= MIN_MINOR_RATIO * R;
+  return r <= MAX_MINOR_RATIO * R && r >= MIN_MINOR_RATIO * R;
 }
 
 /** Parses a query string (`?R=1&r=0.3`); the first occurrence of a name counts. */

@@ -2,7 +2,7 @@
 // the solver are pipeline-overridable constants, so each pipeline holds only the code it runs (a
 // software rasteriser executes every block of a shader, taken or not).
 
-import { FACTORED_FIELD_BELOW, SOLVER_CONSTANTS } from './solver-constants';
+import { FACTORED_FIELD_BELOW, FAT_TUBE_FROM, SOLVER_CONSTANTS } from './solver-constants';
 import { VIEWS, type SceneState, type Solver, type View } from './state';
 
 export interface ShaderVariant {
@@ -17,7 +17,14 @@ export interface ShaderVariant {
   readonly aa: boolean;
   /** Thin tube: evaluate F in its factored form (see shaders/torus-quartic.wgsl). */
   readonly factoredField: boolean;
+  /** Fat tube (horn and spindle tori among them): F from its circle factors, and the lemon's surface record. */
+  readonly fatTube: boolean;
+  /** The cut removes the half of space on the eye's side (src/scene/cut-plane.ts). */
+  readonly cut: boolean;
 }
+
+/** What the solver alone needs of a variant: its field and the cut. */
+export type SolverField = Pick<ShaderVariant, 'factoredField' | 'fatTube' | 'cut'>;
 
 export function shaderVariant(state: SceneState): ShaderVariant {
   const textured = state.texture && state.view === 'shaded';
@@ -30,6 +37,8 @@ export function shaderVariant(state: SceneState): ShaderVariant {
     shadows: state.shadows && state.view === 'shaded',
     aa: state.aa && (state.view === 'shaded' || state.view === 'mask'),
     factoredField: state.minorRadius / state.majorRadius < FACTORED_FIELD_BELOW,
+    fatTube: state.minorRadius / state.majorRadius >= FAT_TUBE_FROM,
+    cut: state.cut,
   };
 }
 
@@ -45,8 +54,10 @@ export function variantKey(variant: ShaderVariant): string {
     on(variant.specular, 'specular'),
     on(variant.shadows, 'shadows'),
     on(variant.aa, 'aa'),
+    on(variant.cut, 'cut'),
   ].join('');
-  return `${variant.solver}/${variant.view}${features}/${variant.factoredField ? 'factored' : 'quartic'}`;
+  const field = variant.factoredField ? 'factored' : variant.fatTube ? 'fat' : 'quartic';
+  return `${variant.solver}/${variant.view}${features}/${field}`;
 }
 
 /** Values of the `override` declarations of the torus picture's shaders. */
@@ -60,5 +71,7 @@ export function overrideConstants(variant: ShaderVariant): Record<string, number
     SPECULAR: variant.specular ? 1 : 0,
     SHADOWS: variant.shadows ? 1 : 0,
     FACTORED_FIELD: variant.factoredField ? 1 : 0,
+    FAT_TUBE: variant.fatTube ? 1 : 0,
+    CUT: variant.cut ? 1 : 0,
   };
 }

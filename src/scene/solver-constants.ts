@@ -10,6 +10,11 @@ export const SOLVER_CONSTANTS = {
   STEP_TOLERANCE: 1e-4,
   /** ...or a few float32 ulps of R = 1. */
   STEP_FLOOR: 5e-7,
+  /**
+   * Fat tubes only: also below AXIS_TOLERANCE·s, s the distance from the axis, where the normal
+   * turns by (move)/s for a move across the surface.
+   */
+  AXIS_TOLERANCE: 1e-3,
   /** Out of steps while marching into a near-tangent lobe: a hit only within this fraction of r. */
   GRAZING_HIT: 1e-3,
 } as const;
@@ -27,3 +32,11 @@ export const MARCH_STEPS_AFTER = 3;
  * F takes on a ray that misses the tube by 0.1 % of r (about 8e-3·(r/R)²).
  */
 export const FACTORED_FIELD_BELOW = 0.05;
+
+/**
+ * From this r/R on (the fattest ring tori, the horn torus and the spindles, whose tube reaches or
+ * nearly reaches the axis) the searches evaluate F and F' as the product of its two circle factors
+ * from the point: near the axis both are small, and the depressed quartic's rounding (about 1e-6)
+ * would swamp them (shaders/torus-quartic.wgsl). Below it the ring tori keep the quartic's cost.
+ */
+export const FAT_TUBE_FROM = 0.9;

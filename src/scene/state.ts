@@ -55,10 +55,14 @@ export interface SceneState {
   readonly shininess: number;
   /** Shadow rays against the torus itself. */
   readonly shadows: boolean;
+  /** The half of space on the eye's side of the axial plane facing it is removed (src/scene/cut-plane.ts). */
+  readonly cut: boolean;
 }
 
 export const DEFAULT_MINOR_RATIO = 0.4;
 export const MIN_MINOR_RATIO = 1e-4;
+/** The family goes on past the horn torus (r = R) to spindle tori up to r = 3R. */
+export const MAX_MINOR_RATIO = 3;
 export const MAX_COORDINATE = 1e6;
 export const MAX_CANVAS_SIZE = 4096;
 export const SHININESS_RANGE = [1, 1000] as const;
@@ -89,6 +93,7 @@ export const DEFAULT_STATE: SceneState = {
   specular: true,
   shininess: 40,
   shadows: true,
+  cut: false,
 };
 
 /** Direction the default camera looks from, relative to the target. */

@@ -154,7 +154,7 @@ describe('torusApp.inspect', () => {
             problems.push(`${at}: normal ${normal.join(', ')}, reference ${reference.normal.join(', ')}`);
           const ray = camera.ray(i, j);
           const point = add(ray.origin, scale(ray.dir, reference.distance / scene.majorRadius));
-          const uv = torusUv(torusAngles(point, FLOAT64), FLOAT64);
+          const uv = torusUv(torusAngles(point, scene.minorRadius / scene.majorRadius, FLOAT64), FLOAT64);
           const [u, v] = inspection.uv ?? [Number.NaN, Number.NaN];
           const wrapped = (x: number, y: number) => Math.abs(x - y - Math.round(x - y));
           if (!(wrapped(u, uv[0]) < 1e-4 && wrapped(v, uv[1]) < 1e-4))

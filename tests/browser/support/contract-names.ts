@@ -26,7 +26,7 @@ export const CHOICE_NAMES: Readonly<Record<string, readonly string[]>> = {
 };
 
 /** Parameters that are `1` (on) or `0` (off). */
-export const SWITCH_NAMES: readonly string[] = ['texture', 'aa', 'animate', 'stats', 'specular', 'shadows'];
+export const SWITCH_NAMES: readonly string[] = ['texture', 'aa', 'animate', 'stats', 'specular', 'shadows', 'cut'];
 
 /** Parameters with a value of their own shape: points `x,y,z`, `azimuth,elevation`, `WxH`. */
 export const SHAPED_NAMES: readonly string[] = ['eye', 'target', 'light', 'size'];

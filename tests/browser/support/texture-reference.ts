@@ -97,7 +97,7 @@ export function renderTexturedReference(
             const u = (((phi / (2 * Math.PI)) % 1) + 1) % 1;
             const v = (((theta / (2 * Math.PI)) % 1) + 1) % 1;
             const albedo = bilinear(texture, u * repeatU, v * repeatV);
-            const n = referenceNormal(p);
+            const n = referenceNormal(p, rho);
             const facing = dot(n, ray.dir) > 0 ? scale(n, -1) : n;
             const light = AMBIENT + (1 - AMBIENT) * Math.max(dot(facing, toLight), 0);
             colour = scale(albedo, light);

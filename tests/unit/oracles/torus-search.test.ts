@@ -97,7 +97,7 @@ function traceTwin(c: Case, A: Arithmetic, solve: Solve) {
   return {
     ...hit,
     iterations: hit.iterations ?? 0,
-    normal: hit.found ? torusNormal(hitPoint(ray, hit.t, A), A) : null,
+    normal: hit.found ? torusNormal(hitPoint(ray, hit.t, A), A.round(c.rho), A) : null,
     distance: hit.t - ray.tMin,
   };
 }
@@ -111,7 +111,7 @@ function traceReference(c: Case) {
     (v) => (v === null) !== (t === null) || (v !== null && t !== null && Math.abs(v - t) > 0.01 * t),
   );
   const normal =
-    t === null ? null : referenceNormal([c.eye[0] + t * dir[0], c.eye[1] + t * dir[1], c.eye[2] + t * dir[2]]);
+    t === null ? null : referenceNormal([c.eye[0] + t * dir[0], c.eye[1] + t * dir[1], c.eye[2] + t * dir[2]], c.rho);
   return { t, ambiguous, normal };
 }
 
@@ -235,13 +235,13 @@ describe('solver named cases', () => {
           expect(Math.abs(hit.t - ray.tMin - expected), `${A.bits}-bit distance`).toBeLessThan(
             A.bits === 32 ? 1e-4 * c.start.reduce((s, v) => s + Math.abs(v), 1) : 1e-7,
           );
-          const normal = torusNormal(hitPoint(ray, hit.t, A), A);
+          const normal = torusNormal(hitPoint(ray, hit.t, A), A.round(c.rho), A);
           const p: Vec3 = [
             c.start[0] + expected * c.dir[0],
             c.start[1] + expected * c.dir[1],
             c.start[2] + expected * c.dir[2],
           ];
-          expect(angleDegrees(normal, referenceNormal(p))).toBeLessThan(A.bits === 32 ? 0.05 : 1e-6);
+          expect(angleDegrees(normal, referenceNormal(p, c.rho))).toBeLessThan(A.bits === 32 ? 0.05 : 1e-6);
         }
       }
     });

@@ -77,8 +77,8 @@ describe('parseQuery', () => {
     ['R=1e308', 'majorRadius'],
     ['R=', 'majorRadius'],
     ['r=-0.1', 'minorRadius'],
-    ['r=1', 'minorRadius'],
-    ['r=2', 'minorRadius'],
+    ['r=3.001', 'minorRadius'],
+    ['r=-1', 'minorRadius'],
     ['fov=0', 'fov'],
     ['fov=171', 'fov'],
     ['eye=1,2', 'eye'],
@@ -110,11 +110,29 @@ describe('parseQuery', () => {
     });
   }
 
-  it('falls back r when R and r together break r < R', () => {
-    const { state, warnings } = parseQuery('R=0.3&r=0.5');
-    expect(state.majorRadius).toBe(0.3);
-    expect(state.minorRadius).toBeCloseTo(0.12, 12);
+  it('falls back r when R and r together break r ≤ 3·R', () => {
+    const { state, warnings } = parseQuery('R=0.1&r=0.5');
+    expect(state.majorRadius).toBe(0.1);
+    expect(state.minorRadius).toBeCloseTo(0.04, 12);
     expect(warnings).toHaveLength(1);
+  });
+
+  it('takes the whole family: horn (r = R) and spindle tori up to r = 3·R, and the cut', () => {
+    for (const [query, minor] of [
+      ['r=1', 1],
+      ['R=2&r=2', 2],
+      ['r=1.0001', 1.0001],
+      ['r=3', 3],
+      ['R=0.5&r=1.5', 1.5],
+      ['R=1e4&r=3e4', 3e4],
+    ] as const) {
+      const { state, warnings } = parseQuery(query);
+      expect(state.minorRadius, query).toBe(minor);
+      expect(warnings, query).toEqual([]);
+    }
+    expect(parseQuery('r=1.5&cut=1').state.cut).toBe(true);
+    expect(parseQuery('cut=2').warnings).toHaveLength(1);
+    expect(parseQuery('').state.cut).toBe(false);
   });
 
   it('keeps r ≥ 1e-4·R, falling back to the previous r while it is valid', () => {
