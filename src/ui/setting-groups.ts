@@ -1,13 +1,32 @@
 // The settings panel's controls, group by group. Size R grows the torus in a fixed view (a refitted
-// view would hide it); the tube slider keeps r/R within what the accuracy suite verifies, and a
-// fitted view refits to it by itself; the filter menu says what each mode does and costs.
+// view would hide it); the tube slider covers the whole family the accuracy suite verifies (ring,
+// horn and spindle tori), marks the horn torus and is finest next to it, and a fitted view refits
+// to it by itself; the cut opens the tube; the filter menu says what each mode does and costs.
 
-import { DEFAULT_MINOR_RATIO, FILTERS, LIGHT_FRAMES, SHININESS_RANGE, VIEWS, wrapDegrees } from '../scene/state';
+import {
+  DEFAULT_MINOR_RATIO,
+  FILTERS,
+  LIGHT_FRAMES,
+  MAX_MINOR_RATIO,
+  MIN_MINOR_RATIO,
+  SHININESS_RANGE,
+  VIEWS,
+  wrapDegrees,
+} from '../scene/state';
 import type { Filter, SceneState } from '../scene/state';
 import type { Common, RangeSetting, SettingGroup, SwitchSetting } from './settings-spec';
 
-/** r/R the sliders allow: the range the accuracy suite holds to 0 wrong pixels. */
-export const RATIO_RANGE = [0.002, 0.95] as const;
+/** r/R the sliders allow: the whole family, the range the accuracy suite holds to 0 wrong pixels. */
+export const RATIO_RANGE = [MIN_MINOR_RATIO, MAX_MINOR_RATIO] as const;
+/** The tube slider's marked value: r = R, the horn torus, between the ring and the spindle tori. */
+export const HORN_RATIO = 1;
+
+/** r/R in words: four decimals where three would hide it (thin tubes, next to the horn torus). */
+export function formatRatio(ratio: number): string {
+  if (ratio === HORN_RATIO) return '1 (horn)';
+  const fine = ratio < 0.01 || Math.abs(ratio - HORN_RATIO) < 0.01;
+  return ratio.toFixed(fine ? 4 : 3);
+}
 
 const DEG = '°';
 
@@ -48,7 +67,7 @@ const speed = (id: string, label: string, key: 'spinSpeed' | 'tiltSpeed' | 'ligh
   write: (v) => ({ [key]: String(v) }),
 });
 
-type Flag = 'specular' | 'shadows' | 'aa' | 'stats';
+type Flag = 'specular' | 'shadows' | 'aa' | 'stats' | 'cut';
 const toggle = (id: string, label: string, key: Flag, note?: Common['note']): SwitchSetting => ({
   kind: 'switch',
   id,
@@ -90,10 +109,13 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
         max: RATIO_RANGE[1],
         log: true,
         middle: DEFAULT_MINOR_RATIO,
+        mark: HORN_RATIO,
         digits: 3,
+        format: formatRatio,
         read: (s) => s.minorRadius / s.majorRadius,
         write: (v, { state }) => ({ r: String(v * state.majorRadius) }),
       },
+      toggle('cut', 'Cut open', 'cut'),
     ],
   },
   {

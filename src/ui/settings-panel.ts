@@ -21,7 +21,21 @@ export interface SettingsApp extends AppEvents {
 type Reflect = (state: SceneState) => void;
 type Report = (error: unknown) => void;
 
-const format = (setting: RangeSetting, value: number) => `${value.toFixed(setting.digits)}${setting.unit ?? ''}`;
+const format = (setting: RangeSetting, value: number) =>
+  `${setting.format ? setting.format(value) : value.toFixed(setting.digits)}${setting.unit ?? ''}`;
+
+/** A tick on the track at the scale's marked value. */
+function markTicks(setting: RangeSetting, input: HTMLInputElement): HTMLDataListElement | null {
+  if (setting.mark === undefined) return null;
+  const list = document.createElement('datalist');
+  list.id = `${input.id}-marks`;
+  const option = document.createElement('option');
+  option.value = String(sliderPosition(setting, setting.mark));
+  option.label = format(setting, setting.mark);
+  list.append(option);
+  input.setAttribute('list', list.id);
+  return list;
+}
 
 /** A row holding `input` and its label, the label first unless `labelAfter` (a switch). */
 function labelledRow(setting: Setting, input: HTMLElement, options: { labelAfter?: boolean } = {}): HTMLElement {
@@ -68,6 +82,8 @@ function rangeControl(setting: RangeSetting, app: SettingsApp, report: Report): 
     app.set(setting.write(value, context)).catch(report);
   });
   row.append(output);
+  const ticks = markTicks(setting, input);
+  if (ticks) row.append(ticks);
   return [
     row,
     (state) => {

@@ -26,6 +26,8 @@ export interface RangeSetting extends Common, SliderScale {
   readonly step?: number;
   readonly unit?: string;
   readonly digits: number;
+  /** The value as shown, where `digits` fixed decimals would not do. */
+  readonly format?: (value: number) => string;
   read(state: SceneState): number;
   write(value: number, context: WriteContext): ParamValues;
 }
