@@ -1,6 +1,6 @@
-// Accuracy stress suite: every scene of stress-scenes.ts rendered in the `normal` view with the
+// Accuracy stress suite: every scene of stress-scenes.ts and family-scenes.ts rendered in the `normal` view with the
 // robust solver and with the classic closed-form baseline, each pixel compared with the float64
-// reference (src/math/reference-tracer.ts). Ours must have 0 wrong pixels in every scene; the
+// reference (tests/oracles/reference-tracer.ts). Ours must have 0 wrong pixels in every scene; the
 // baseline's counts are printed beside them and written to tests/output/accuracy.md
 // (`npm run golden:update` also refreshes the table in docs/accuracy.md).
 
@@ -14,7 +14,11 @@ import { scoreCoverage, scoreNormals, wrong, type Score } from './support/accura
 import { BrowserSession, type AppPage } from './support/browser-session';
 import { OUTPUT_DIR, ROOT_DIR, UPDATING, saveScreenshot } from './support/golden';
 import { assertNotBlank, readCanvas, writePng } from './support/images';
+import { FAMILY_SCENES } from './support/family-scenes';
 import { STRESS_SCENES, sceneParams } from './support/stress-scenes';
+
+/** The ring tori's stress scenes, then the rest of the family's. */
+const SCENES = [...STRESS_SCENES, ...FAMILY_SCENES];
 
 let session: BrowserSession;
 let app: AppPage;
@@ -34,7 +38,7 @@ afterAll(async () => {
   );
   mkdirSync(OUTPUT_DIR, { recursive: true });
   writeFileSync(resolve(OUTPUT_DIR, 'accuracy.md'), `${table}\n`);
-  if (UPDATING && rows.length === STRESS_SCENES.length) updateDocsTable(table);
+  if (UPDATING && rows.length === SCENES.length) updateDocsTable(table);
 });
 
 function accuracyTable(list: typeof rows): string {
@@ -85,11 +89,12 @@ async function render(params: Record<string, string>) {
 }
 
 describe('accuracy stress suite', () => {
-  it(`has at least 20 scenes (${STRESS_SCENES.length})`, () => {
+  it(`has at least 20 scenes of ring tori and 12 of the rest of the family (${STRESS_SCENES.length}, ${FAMILY_SCENES.length})`, () => {
     expect(STRESS_SCENES.length).toBeGreaterThanOrEqual(20);
+    expect(FAMILY_SCENES.length).toBeGreaterThanOrEqual(12);
   });
 
-  for (const scene of STRESS_SCENES) {
+  for (const scene of SCENES) {
     it(`${scene.name}: ${scene.what}: 0 wrong pixels`, async () => {
       const reference = renderReference(scene);
       const oursImage = await render(sceneParams(scene, 'robust'));

@@ -1,6 +1,8 @@
-// The accuracy stress scenes: camera distance 1.5 to 100 000 radii (fov narrowed so the torus fills
-// the frame), r/R 0.002 to 0.95, edge-on, down the axis, inside the hole and the tube, grazing
-// the top of the tube, world scales 1e-3 to 1e3, tilted and spun, square and non-square canvases.
+// The accuracy stress scenes of ring tori: camera distance 1.5 to 100 000 radii (fov narrowed so the
+// torus fills the frame), r/R 0.002 to 0.95, edge-on, down the axis, inside the hole and the tube,
+// grazing the top of the tube, world scales 1e-3 to 1e3, tilted and spun, square and non-square
+// canvases. The rest of the family (thinner and fatter tubes, horn and spindle tori, the cut) has
+// its scenes in family-scenes.ts.
 
 import type { ReferenceScene } from '../../oracles/reference-tracer';
 import { fromAzimuthElevation, scale, type Vec3 } from '../../../src/math/vec3';
@@ -25,9 +27,11 @@ interface SceneSpec {
   readonly tilt?: number;
   readonly spin?: number;
   readonly size?: readonly [number, number];
+  /** The contract's cut (`cut=1`). */
+  readonly cut?: boolean;
 }
 
-function scene(spec: SceneSpec): StressScene {
+export function scene(spec: SceneSpec): StressScene {
   const R = spec.R ?? 1;
   const target = spec.target ?? [0, 0, 0];
   const distance = Math.hypot(spec.eye[0] - target[0], spec.eye[1] - target[1], spec.eye[2] - target[2]);
@@ -45,11 +49,12 @@ function scene(spec: SceneSpec): StressScene {
     spin: spec.spin ?? 0,
     width,
     height,
+    cut: spec.cut ?? false,
   };
 }
 
 /** Unit direction from azimuth and elevation in degrees, times `distance`. */
-function from(distance: number, azimuth: number, elevation: number): Vec3 {
+export function from(distance: number, azimuth: number, elevation: number): Vec3 {
   return scale(fromAzimuthElevation(azimuth, elevation), distance);
 }
 
@@ -165,6 +170,7 @@ export function referenceSceneParams(s: ReferenceScene): Record<string, string> 
     tilt: String(s.tilt),
     spin: String(s.spin),
     size: `${s.width}x${s.height}`,
+    cut: s.cut ? '1' : '0',
   };
 }
 
