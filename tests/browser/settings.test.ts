@@ -33,14 +33,37 @@ describe('shape sliders', () => {
     expect(await app.page.$eval('#setting-major-radius + output', (o) => o.textContent)).toBe(`${R1.toFixed(2)}`);
   });
 
-  it('keep r/R within [0.002, 0.95] at both ends of the tube slider', async () => {
+  it('run the tube slider over the whole family, 1e-4 to 3, with the horn torus marked on it', async () => {
     await press(app.page, '#setting-tube-ratio', 'End');
     let s = await appState(app.page);
-    expect(Number(s.r) / Number(s.R)).toBeCloseTo(0.95, 9);
+    expect(Number(s.r) / Number(s.R)).toBeCloseTo(3, 9);
     await press(app.page, '#setting-tube-ratio', 'Home');
     s = await appState(app.page);
-    expect(Number(s.r) / Number(s.R)).toBeCloseTo(0.002, 9);
+    expect(Number(s.r) / Number(s.R)).toBeCloseTo(1e-4, 12);
+    // Set elsewhere, with the slider not in the user's hand, the thumb follows the state.
+    await app.page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+    await app.page.evaluate(() => window.torusApp.set({ R: '1', r: '1' }));
+    const horn = await app.page.$eval('#setting-tube-ratio', (input) => {
+      const slider = input as HTMLInputElement;
+      return {
+        value: slider.value,
+        mark: slider.list?.options[0]?.value,
+        shown: slider.nextElementSibling?.textContent,
+      };
+    });
+    expect(horn.mark).toBe(horn.value);
+    expect(horn.shown).toBe('1 (horn)');
+    await press(app.page, '#setting-tube-ratio', 'ArrowRight');
+    s = await appState(app.page);
+    expect(Number(s.r) / Number(s.R)).toBeCloseTo(1.0001, 9);
     await app.page.evaluate(() => window.torusApp.set({ R: '1', r: '0.4', eye: '0,2,4' }));
+  });
+
+  it('cut the torus open with the Cut switch, carried by state()', async () => {
+    await app.page.click('#setting-cut');
+    expect((await appState(app.page)).cut).toBe('1');
+    await app.page.click('#setting-cut');
+    expect((await appState(app.page)).cut).toBe('0');
   });
 });
 

@@ -54,7 +54,9 @@ function plausibleNumber(random: Random, name: string): number {
     case 'R':
       return random() < 0.3 ? pick(random, [1e-4, 1e4, 1, 9.99e-5, 1.0001e4]) : logUniform(random, 1e-4, 1e4);
     case 'r':
-      return random() < 0.3 ? pick(random, [0, -0.1, 1e-12, 1e-4, 0.4, 1, 2]) : logUniform(random, 1e-6, 1e4);
+      return random() < 0.3
+        ? pick(random, [0, -0.1, 1e-12, 1e-4, 0.4, 1, 2, 3, 3.0001, 1e5])
+        : logUniform(random, 1e-6, 3e4);
     case 'fov':
       return random() < 0.3 ? pick(random, [0.01, 170, 0.00999, 170.0001, 180, 0, -45]) : uniform(random, 0.01, 170);
     case 'shininess':
@@ -205,7 +207,19 @@ function pairedEntries(random: Random): Entry[] {
     ],
     () => [
       ['R', number(R)],
-      ['r', number(R * uniform(random, 1, 10))],
+      ['r', number(R * uniform(random, 1, 3))],
+    ],
+    () => [
+      ['R', number(R)],
+      ['r', number(R * uniform(random, 3, 10))],
+    ],
+    () => [
+      ['R', number(R)],
+      ['r', number(3 * R)],
+    ],
+    () => [
+      ['R', number(R)],
+      ['r', number(3 * R * (1 + 1e-12))],
     ],
     () => [
       ['R', number(R)],
@@ -230,6 +244,14 @@ function pairedEntries(random: Random): Entry[] {
     () => [
       ['R', number(R)],
       ['r', number(R * (1 - 1e-12))],
+    ],
+    () => [
+      ['R', number(R)],
+      ['r', number(R * (1 + 1e-12))],
+    ],
+    () => [
+      ['r', number(R * 1.5)],
+      ['cut', text('1')],
     ],
     () => [
       ['R', text('-1')],

@@ -1,5 +1,5 @@
 // The scene contract's ranges, checked on what torusApp.state() reports (URL names, value strings):
-// each value one a URL may carry, and the rules between them (r < R, r ≥ 1e-4·R, eye ≠ target).
+// each value one a URL may carry, and the rules between them (1e-4·R ≤ r ≤ 3·R, eye ≠ target).
 // Written from docs/scene-contract.md, not from the app's own tables, so that the two can
 // disagree; its names and choices are the oracle's own (./contract-names).
 
@@ -31,7 +31,7 @@ export function stateViolations(state: ReportedState): string[] {
   const [R = NaN] = numbers(state.R, 1) ?? [];
   const [r = NaN] = numbers(state.r, 1) ?? [];
   if (!(R >= 1e-4 && R <= 1e4)) say('R', 'is outside [1e-4, 1e4]');
-  if (!(r < R && r >= 1e-4 * R)) say('r', `breaks 1e-4·R ≤ r < R with R=${R}`);
+  if (!(r <= 3 * R && r >= 1e-4 * R)) say('r', `breaks 1e-4·R ≤ r ≤ 3·R with R=${R}`);
   const [fov = NaN] = numbers(state.fov, 1) ?? [];
   if (!(fov >= 0.01 && fov <= 170)) say('fov', 'is outside [0.01, 170]');
   for (const name of ['spinSpeed', 'tiltSpeed', 'lightSpeed']) {
