@@ -16,6 +16,7 @@ import { marchTorus } from '../oracles/torus-march';
 import { primaryRay } from '../oracles/torus-quartic';
 import { searchTorus } from '../oracles/torus-search';
 import { BrowserSession, type AppPage } from './support/browser-session';
+import { FAMILY_SCENES } from './support/family-scenes';
 import { STRESS_SCENES, sceneParams, type StressScene } from './support/stress-scenes';
 
 let session: BrowserSession;
@@ -40,6 +41,10 @@ const SCENES = [
   'inside-hole',
   'inside-tube-wall',
   'graze-top',
+  'fat-0.9999-hole',
+  'horn-singular',
+  'spindle-1.5-cut',
+  'spindle-1.5-lemon',
 ];
 /** Rays per scene: the scene's aspect at this width. */
 const WIDTH = 120;
@@ -52,6 +57,7 @@ function twinRay(
   width: number,
   height: number,
   index: number,
+  cut: boolean,
 ): { distance: number; march: boolean } {
   const ray = primaryRay(
     [(index % width) + 0.5, Math.floor(index / width) + 0.5],
@@ -64,21 +70,23 @@ function twinRay(
     FLOAT32,
   );
   const rho = Math.fround(values.minorRadius);
-  const march = marchTorus(ray, rho, FLOAT32);
-  const hit = march.certain ? march : searchTorus(ray, rho, FLOAT32);
+  const keep = cut ? round(values.cutNormal) : null;
+  const march = marchTorus(ray, rho, FLOAT32, keep);
+  const hit = march.certain ? march : searchTorus(ray, rho, FLOAT32, keep);
   const distance = hit.found ? Math.fround(Math.fround(hit.t - ray.tMin) * Math.fround(values.majorRadius)) : -1;
   return { distance, march: march.certain };
 }
 
 function sceneState(scene: StressScene): SceneState {
   const { majorRadius, minorRadius, eye, target, fov, tilt, spin } = scene;
-  return { ...DEFAULT_STATE, majorRadius, minorRadius, eye, target, fov, tilt, spin, animate: false };
+  const cut = scene.cut ?? false;
+  return { ...DEFAULT_STATE, majorRadius, minorRadius, eye, target, fov, tilt, spin, cut, animate: false };
 }
 
 describe('the solver on the GPU and its float32 twin', () => {
   for (const name of SCENES) {
     it(`agree ray by ray: ${name}`, async () => {
-      const base = STRESS_SCENES.find((s) => s.name === name);
+      const base = [...STRESS_SCENES, ...FAMILY_SCENES].find((s) => s.name === name);
       if (!base) throw new Error(`no stress scene ${name}`);
       const height = Math.round((WIDTH * base.height) / base.width);
       const scene = { ...base, width: WIDTH, height };
@@ -106,7 +114,7 @@ describe('the solver on the GPU and its float32 twin', () => {
         if (referencePixel(scene, camera, i, j).ambiguous) continue;
         compared += 1;
         const gpu = { distance: results[2 * index] ?? Number.NaN, march: results[2 * index + 1] === 1 };
-        const twin = twinRay(values, WIDTH, height, index);
+        const twin = twinRay(values, WIDTH, height, index, scene.cut ?? false);
         if (gpu.march === twin.march) decidedAlike += 1;
         if (gpu.distance >= 0 !== twin.distance >= 0) {
           problems.push(`ray (${i}, ${j}): GPU ${gpu.distance}, twin ${twin.distance}`);
