@@ -72,7 +72,9 @@ fn inspectMain() {
   let point = floor(inspectPixel.xy) + 0.5;
   let ray = pictureRay(point);
   let rho = frame.minorRadius;
-  let q = torusQuartic(ray, rho, frame.cutNormal);
+  // Roots over the whole ray ahead of the eye, as the float64 reference has them: the cut changes
+  // which one the picture shows, not the roots.
+  let q = torusQuartic(ray, rho, vec3f(0.0));
   let march = marchPicture(ray);
   let search = searchPicture(ray);
   var hit = search;

@@ -97,6 +97,8 @@ describe('accuracy stress suite', () => {
   for (const scene of SCENES) {
     it(`${scene.name}: ${scene.what}: 0 wrong pixels`, async () => {
       const reference = renderReference(scene);
+      // The published closed form has no cut: it is scored on the torus it draws, the whole one.
+      const classicReference = scene.cut ? renderReference({ ...scene, cut: false }) : reference;
       const oursImage = await render(sceneParams(scene, 'robust'));
       const classicImage = await render(sceneParams(scene, 'classic'));
       // The shaded pipeline is a pipeline of its own: its coverage must agree as well.
@@ -104,7 +106,7 @@ describe('accuracy stress suite', () => {
       const shaded = scoreCoverage(shadedImage, reference, BACKGROUND_BYTES);
       assertNotBlank(oursImage);
       const ours = scoreNormals(oursImage, reference);
-      const classic = scoreNormals(classicImage, reference);
+      const classic = scoreNormals(classicImage, classicReference);
       rows.push({ name: scene.name, what: scene.what, ours: ours.score, classic: classic.score });
       saveScreenshot(`accuracy-${scene.name}`, oursImage);
       writePng(resolve(OUTPUT_DIR, 'accuracy', `${scene.name}.ours-mistakes.png`), ours.marks);

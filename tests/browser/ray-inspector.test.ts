@@ -20,6 +20,7 @@ import { ROOT_DIR } from './support/golden';
 import { readTexture } from './support/texture-reference';
 import { encodeSrgb } from '../../src/scene/colour';
 import { resolve } from 'node:path';
+import { FAMILY_SCENES } from './support/family-scenes';
 import { STRESS_SCENES, sceneParams, type StressScene } from './support/stress-scenes';
 
 let session: BrowserSession;
@@ -57,11 +58,14 @@ const GRID_SCENES: readonly { scene: StressScene; relative: number }[] = [
   { scene: stressScene('inside-hole'), relative: 1e-5 },
   { scene: stressScene('inside-hole-off'), relative: 1e-5 },
   { scene: stressScene('thin-0.002-close'), relative: 1e-4 },
+  { scene: stressScene('horn-near'), relative: 1e-5 },
+  { scene: stressScene('spindle-1.5-solid'), relative: 1e-5 },
+  { scene: stressScene('spindle-1.5-lemon'), relative: 1e-5 },
 ];
 const GRID = [16, 12] as const;
 
 function stressScene(name: string): StressScene {
-  const scene = STRESS_SCENES.find((s) => s.name === name);
+  const scene = [...STRESS_SCENES, ...FAMILY_SCENES].find((s) => s.name === name);
   if (!scene) throw new Error(`no stress scene ${name}`);
   return scene;
 }
