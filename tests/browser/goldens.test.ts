@@ -1,7 +1,7 @@
 // Golden images of the app's pictures at 256×256 with time frozen: each pattern with the texture
 // on, the plain albedo with it off, the debug views, and each quality mode (anti-aliasing off,
 // the anti-aliased mask, highlights and shadows off and on under a low light, each filter on a
-// grazing view). Run `npm run golden:update` to change them (and the README screenshot), then
+// grazing view), and the horn and a spindle torus, whole and cut open. Run `npm run golden:update` to change them (and the README screenshot), then
 // look at tests/output/screenshots/.
 
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -34,6 +34,10 @@ const PICTURES: [name: string, query: string][] = [
   ['filter-linear', `${GRAZING}&filter=linear`],
   ['filter-trilinear', `${GRAZING}&filter=trilinear`],
   ['filter-anisotropic', `${GRAZING}&filter=anisotropic`],
+  ['horn', `${BASE}&r=1`],
+  ['horn-cut', `${BASE}&r=1&cut=1`],
+  ['spindle', `${BASE}&r=1.5`],
+  ['spindle-cut', `${BASE}&r=1.5&cut=1`],
 ];
 
 let session: BrowserSession;
