@@ -13,8 +13,8 @@ override FACTORED_FIELD: bool = false;
 // Pipeline constant, set for fat tubes (r/R from FAT_TUBE_FROM on: the fattest ring tori, the horn
 // and the spindle tori, whose tube reaches or nearly reaches the axis): evaluate F and F' as the
 // product of the two circle factors g_out·g_lemon (below), from the point. Near the axis both
-// factors are small, and each is then accurate relative to its own size, where the depressed
-// quartic's rounding (about 1e-6) would swamp them.
+// factors are small; each is accurate relative to its own size, where the depressed quartic's
+// rounding (about 1e-6) blurs them (next to a singular point, normals 0.003° off instead of 0.3°).
 override FAT_TUBE: bool = false;
 // Newton steps below STEP_TOLERANCE·rho + STEP_FLOOR are converged: 1e-4 of the tube radius, or
 // a few float32 ulps of R. Pipeline constants, from src/scene/solver-constants.ts.

@@ -36,7 +36,8 @@ export const FACTORED_FIELD_BELOW = 0.05;
 /**
  * From this r/R on (the fattest ring tori, the horn torus and the spindles, whose tube reaches or
  * nearly reaches the axis) the searches evaluate F and F' as the product of its two circle factors
- * from the point: near the axis both are small, and the depressed quartic's rounding (about 1e-6)
- * would swamp them (shaders/torus-quartic.wgsl). Below it the ring tori keep the quartic's cost.
+ * from the point (near the axis both are small, and the depressed quartic's rounding of about 1e-6
+ * blurs them) and converge relative to the distance from the axis too (AXIS_TOLERANCE); see
+ * shaders/torus-quartic.wgsl. Below it the ring tori keep the quartic's code and cost.
  */
 export const FAT_TUBE_FROM = 0.9;
