@@ -52,6 +52,13 @@ const SCENES: readonly ShadowScene[] = [
     tilt: 60,
     spin: -30,
   }),
+  scene('horn', 'horn torus (r/R 1) under a low light', { minorRadius: 1, light: [40, 20], eye: [0, 3.5, 5] }),
+  scene('spindle-cut', 'spindle r/R 1.5 cut open: the kept apple shadows the lemon, the removed half nothing', {
+    minorRadius: 1.5,
+    eye: [0.5, 3, 5],
+    light: [150, 35],
+    cut: true,
+  }),
 ];
 
 const CODES: [number, number, number][] = [
