@@ -93,7 +93,9 @@ export function fittedEye(
     dir = scale(dir, -1);
     reach = back;
   }
-  return add(target, scale(dir, Math.min(distance, reach)));
+  // At the edge, rounding may carry a coordinate an ulp past it.
+  const eye = add(target, scale(dir, Math.min(distance, reach)));
+  return eye.map((c) => Math.min(MAX_COORDINATE, Math.max(-MAX_COORDINATE, c))) as unknown as Vec3;
 }
 
 /** What the shader needs to build a pixel's ray in the torus frame (R = 1 units). */
