@@ -47,6 +47,7 @@ const BASELINE = {
   specular: '1',
   shininess: '40',
   shadows: '1',
+  cut: '0',
 };
 
 /** The named parameters on first load (headless Chromium does not prefer reduced motion; under automation the frame-time display starts off). */
@@ -62,6 +63,7 @@ const DEFAULT_NAMES: ReportedState = {
   stats: '0',
   specular: '1',
   shadows: '1',
+  cut: '0',
 };
 
 const tally = { run: 0, passed: 0 };
