@@ -84,8 +84,12 @@ export function sphereTrace(
   return { t: null, unresolved: true };
 }
 
-/** Whether the ray o + t·d, 0 < t ≤ until, passes within SINGULAR_CLEARANCE·rho of a singular point. */
-export function passesSingularPoint(o: Vec3, d: Vec3, rho: number, until: number): boolean {
+/**
+ * Whether the ray o + t·d passes within SINGULAR_CLEARANCE·rho of a singular point before its hit
+ * at `hit` (0 < t ≤ hit + the clearance; a miss passes the whole ray).
+ */
+export function passesSingularPoint(o: Vec3, d: Vec3, rho: number, hit: number | null): boolean {
+  const until = (hit ?? Number.POSITIVE_INFINITY) + SINGULAR_CLEARANCE * rho;
   return singularPoints(rho).some((point) => {
     const along = Math.min(Math.max(dot(sub(point, o), d), 0), until);
     const gap = sub(add(o, scale(d, along)), point);
@@ -157,7 +161,7 @@ export function referencePixel(
     [thinner.t, thicker.t].some(
       (t) => t !== null && Math.abs(t - (main.t ?? 0)) > AMBIGUITY_DISTANCE_JUMP * (main.t ?? 0),
     );
-  const singular = passesSingularPoint(ray.origin, ray.dir, rho, (main.t ?? Number.POSITIVE_INFINITY) + rho);
+  const singular = passesSingularPoint(ray.origin, ray.dir, rho, main.t);
   const ambiguous =
     main.unresolved || thinner.unresolved || thicker.unresolved || hits.some((h) => h !== hits[0]) || jumps || singular;
   if (main.t === null) return { hit: false, ambiguous, distance: Number.NaN, normal: null };

@@ -95,8 +95,7 @@ function reference(ray: FamilyRay): { t: number | null } | undefined {
       (o.t !== null && t !== null && Math.abs(o.t - t) > AMBIGUITY_DISTANCE_JUMP * t),
   );
   const unresolved = main.unresolved || others.some((o) => o.unresolved);
-  if (flips || unresolved || passesSingularPoint(ray.eye, ray.dir, ray.rho, (t ?? Infinity) + ray.rho))
-    return undefined;
+  if (flips || unresolved || passesSingularPoint(ray.eye, ray.dir, ray.rho, t)) return undefined;
   return { t };
 }
 
