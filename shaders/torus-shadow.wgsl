@@ -9,10 +9,11 @@
 // `toLight` is unit.
 //   F(p + t·l) = t⁴ + 4u·t³ + (4u² + 2k - 4α)·t² + (4uk - 8β)·t + F(p),  F(p) = 0,
 //   u = p·l, k = |p|² + 1 - rho², α = |l.xz|², β = p.xz·l.xz.
-// G(0) = ∇F·l is 8·s·rho·(n·l) for the outward normal n: negative when the eye is inside the tube
-// and its side faces the light, which the torus then always blocks. With the cut, only the part of
-// the light ray in the kept half can block it: G ≤ 0 somewhere on (0, T), T where the ray leaves
-// that half, which on a cubic means G(0) ≤ 0, G(T) ≤ 0, or a local minimum ≤ 0 before T.
+// G(0) = ∇F·l is 8·s·rho·(n·l) for the outward normal n of the outer part (-8·s·rho·(n·l) with the
+// lemon's normal): negative when the light ray goes straight into the solid (F < 0), which then
+// always blocks it. With the cut, only the part of the light ray in the kept half can block it:
+// G ≤ 0 somewhere on (0, T), T where the ray leaves that half, which on a cubic means G(0) ≤ 0,
+// G(T) ≤ 0, or a local minimum ≤ 0 before T.
 fn lightReaches(hitPos: vec3f, normal: vec3f, toLight: vec3f, rho: f32, keep: vec3f) -> f32 {
   let u = dot(hitPos, toLight);
   let k = dot(hitPos, hitPos) + 1.0 - rho * rho;
