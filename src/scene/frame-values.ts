@@ -5,6 +5,7 @@
 import { apply, transpose, worldFromObject, type Mat3 } from '../math/rotation';
 import { fromAzimuthElevation, type Vec3 } from '../math/vec3';
 import { cameraBasis, fittedEye, traceFrame, type CameraBasis } from './camera';
+import { cutNormal } from './cut-plane';
 import type { FrameFieldValues } from './frame-uniforms';
 import { ALBEDO, AMBIENT, BACKGROUND, textureRepeat } from './look';
 import { torusScreenRect, type PixelRect } from './screen-bound';
@@ -53,7 +54,7 @@ export interface FramePlan {
   readonly clear: readonly [number, number, number, number];
   readonly filter: Filter;
   /**
-   * What the surface's place on screen depends on (camera, torus, pose, traced size, solver):
+   * What the surface's place on screen depends on (camera, torus, pose, cut, traced size, solver):
    * frames with the same geometry find the same hit at every pixel. A torus spun about its own
    * axis stands where it was whatever the spin.
    */
@@ -105,8 +106,21 @@ export function framePlan(
 function geometryOf(state: SceneState, seconds: number, eye: Vec3, width: number, height: number): string {
   const pose = poseAt(state, seconds);
   const spin = state.spinAxis === 'world' ? pose.spin : 0;
-  const { majorRadius, minorRadius, target, fov, solver, spinAxis } = state;
-  return JSON.stringify([majorRadius, minorRadius, eye, target, fov, pose.tilt, spinAxis, spin, width, height, solver]);
+  const { majorRadius, minorRadius, target, fov, solver, spinAxis, cut } = state;
+  return JSON.stringify([
+    majorRadius,
+    minorRadius,
+    eye,
+    target,
+    fov,
+    pose.tilt,
+    spinAxis,
+    spin,
+    cut,
+    width,
+    height,
+    solver,
+  ]);
 }
 
 /** What a pixel whose ray misses shows, per view: linear light when shaded, else as stored. */
@@ -169,5 +183,6 @@ function valuesOf(state: SceneState, view: FrameView, width: number, height: num
     background: BACKGROUND,
     pixelOrigin: [0, 0],
     targetSize: [width, height],
+    cutNormal: cutNormal(trace.eyeInObject, trace.up),
   };
 }

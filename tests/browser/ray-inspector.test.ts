@@ -20,6 +20,7 @@ import { ROOT_DIR } from './support/golden';
 import { readTexture } from './support/texture-reference';
 import { encodeSrgb } from '../../src/scene/colour';
 import { resolve } from 'node:path';
+import { FAMILY_SCENES } from './support/family-scenes';
 import { STRESS_SCENES, sceneParams, type StressScene } from './support/stress-scenes';
 
 let session: BrowserSession;
@@ -57,11 +58,14 @@ const GRID_SCENES: readonly { scene: StressScene; relative: number }[] = [
   { scene: stressScene('inside-hole'), relative: 1e-5 },
   { scene: stressScene('inside-hole-off'), relative: 1e-5 },
   { scene: stressScene('thin-0.002-close'), relative: 1e-4 },
+  { scene: stressScene('horn-near'), relative: 1e-5 },
+  { scene: stressScene('spindle-1.5-solid'), relative: 1e-5 },
+  { scene: stressScene('spindle-1.5-lemon'), relative: 1e-5 },
 ];
 const GRID = [16, 12] as const;
 
 function stressScene(name: string): StressScene {
-  const scene = STRESS_SCENES.find((s) => s.name === name);
+  const scene = [...STRESS_SCENES, ...FAMILY_SCENES].find((s) => s.name === name);
   if (!scene) throw new Error(`no stress scene ${name}`);
   return scene;
 }
@@ -165,7 +169,7 @@ describe('torusApp.inspect', () => {
             problems.push(`${at}: normal ${normal.join(', ')}, reference ${reference.normal.join(', ')}`);
           const ray = camera.ray(i, j);
           const point = add(ray.origin, scale(ray.dir, reference.distance / scene.majorRadius));
-          const uv = torusUv(torusAngles(point, FLOAT64), FLOAT64);
+          const uv = torusUv(torusAngles(point, scene.minorRadius / scene.majorRadius, FLOAT64), FLOAT64);
           const [u, v] = inspection.uv ?? [Number.NaN, Number.NaN];
           const wrapped = (x: number, y: number) => Math.abs(x - y - Math.round(x - y));
           if (!(wrapped(u, uv[0]) < 1e-4 && wrapped(v, uv[1]) < 1e-4))
