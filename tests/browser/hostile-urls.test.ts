@@ -67,12 +67,13 @@ const DEFAULT_NAMES: ReportedState = {
 };
 
 /**
- * The defaults a page URL's values fall back to: a query that names no spinAxis is an older link,
- * spun about the vertical (the contract's "Older links"); one that names it gets today's default.
+ * The defaults a page URL's values fall back to: a non-empty query that names no spinAxis is an
+ * older link, spun about the vertical (the contract's "Older links"); a bare one, or one that
+ * names it, gets today's default.
  */
 const urlDefaults = (entries: readonly TextEntry[]): ReportedState => ({
   ...DEFAULT_NAMES,
-  spinAxis: entries.some(([name]) => name === 'spinAxis') ? 'torus' : 'world',
+  spinAxis: entries.length === 0 || entries.some(([name]) => name === 'spinAxis') ? 'torus' : 'world',
 });
 
 const tally = { run: 0, passed: 0 };
