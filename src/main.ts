@@ -38,7 +38,7 @@ const canvas = element<HTMLCanvasElement>('#view');
 bindStageClearance(element<HTMLElement>('#stage'), element<HTMLElement>('.viewport'), canvas);
 const loading = element<HTMLElement>('#loading');
 const fatalPanel = element<HTMLElement>('#fatal');
-const notices = new Notices(element<HTMLElement>('#notices'));
+const notices = new Notices(element<HTMLElement>('#notices'), element<HTMLButtonElement>('#dismiss-notices'));
 const report = (error: unknown): void => void notices.show(error instanceof Error ? error.message : String(error));
 
 // Reduced motion starts paused; under automation (tests, benchmarks) the frame-time display
@@ -140,7 +140,10 @@ const inspector = new InspectMode(
   report,
 );
 element<HTMLButtonElement>('#close-inspector').addEventListener('click', () => void inspector.leave().catch(report));
-void ready.then(() => (inspectAt ? inspector.enter(inspectAt) : undefined)).catch(() => undefined);
+void ready
+  .then(() => (inspectAt ? inspector.enter(inspectAt) : undefined))
+  .finally(() => (inspectAt = null))
+  .catch(() => undefined);
 
 const mover = new CameraMover(canvas, app, report);
 bindGlideSwitch(element<HTMLInputElement>('#camera-glide'), element<HTMLElement>('#camera-glide-note'), mover);
@@ -148,17 +151,18 @@ bindOrbitControls(canvas, mover, app, report, {
   active: () => inspector.active,
   tap: (x, y) => inspector.tapAt(x, y),
 });
-const shortcuts = pageShortcuts(app, mover, inspector);
+const shortcuts = pageShortcuts(app, mover, inspector, notices);
 bindShortcuts(shortcuts, canvas, new FocusOrigin(document), report);
 listShortcuts(element<HTMLElement>('#keys'), shortcuts);
 
 const imageFile = element<HTMLInputElement>('#image-file');
 element<HTMLButtonElement>('#add-image').addEventListener('click', () => imageFile.click());
-bindImageInput(imageFile, document.body, app, report);
+bindImageInput(imageFile, document.body, app, notices);
 
-// Links carry the scene and, while the inspector shows a point, that point.
+// Links carry the scene and, while the inspector shows a point (or until it opens the one the
+// link asked for), that point.
 const inspectorLink = {
-  params: () => fractionParams(inspector.fraction),
+  params: () => fractionParams(inspector.fraction ?? inspectAt),
   onChange: (listener: () => void) => inspector.subscribe(listener),
 };
 bindUrlSync(app, inspectorLink);

@@ -1,6 +1,9 @@
 // The user's own images, from the file picker, a file dropped on the page, or a paste. Each goes
 // to the app, which decodes and checks it; what cannot be used is explained and the current
-// texture stays. Images never leave the device: they are decoded here and uploaded to the GPU.
+// texture stays, until a later image loads. Images never leave the device: they are decoded here
+// and uploaded to the GPU.
+
+import type { Notices } from './notices';
 
 export interface ImageApp {
   addImage(image: Blob, fileName: string): Promise<string>;
@@ -10,10 +13,25 @@ export function bindImageInput(
   input: HTMLInputElement,
   dropZone: HTMLElement,
   app: ImageApp,
-  report: (error: unknown) => void,
+  notices: Pick<Notices, 'show' | 'clear'>,
 ): void {
+  // One notice a failed file; all of them go once an image loads, since the picture moved on.
+  const failed = new Set<string>();
+  let serial = 0;
   const take = (files: Iterable<File>) => {
-    for (const file of files) app.addImage(file, file.name).catch(report);
+    for (const file of files) {
+      const key = `image:${(serial += 1)}`;
+      app.addImage(file, file.name).then(
+        () => {
+          for (const old of failed) notices.clear(old);
+          failed.clear();
+        },
+        (error: unknown) => {
+          failed.add(key);
+          notices.show(error instanceof Error ? error.message : String(error), { key });
+        },
+      );
+    }
   };
   input.addEventListener('change', () => {
     if (input.files) take(input.files);

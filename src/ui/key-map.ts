@@ -1,7 +1,8 @@
 // The page's keys: Space, T, N, R and I anywhere (outside a control that uses the key), and the
 // camera keys where the picture (or nothing) has focus: arrows orbit, Shift + arrows pan, + and −
 // zoom. In inspect mode the arrows move the crosshair instead, Enter inspects under it and Escape
-// leaves the mode. One table, shown in the page as it is bound.
+// leaves the mode; otherwise Escape dismisses the notices. One table, shown in the page as it is
+// bound.
 
 import type { CameraMover } from './camera-mover';
 import { nextPattern, togglePlaying, toggleTexture, type ControlledApp } from './controls';
@@ -24,7 +25,18 @@ export interface InspectKeys {
   leave(): Promise<void> | void;
 }
 
-export function pageShortcuts(app: ControlledApp, mover: CameraMover, inspector: InspectKeys): Shortcut[] {
+/** What the keys need of the notice area. */
+export interface NoticeKeys {
+  readonly count: number;
+  clearAll(): void;
+}
+
+export function pageShortcuts(
+  app: ControlledApp,
+  mover: CameraMover,
+  inspector: InspectKeys,
+  notices: NoticeKeys,
+): Shortcut[] {
   const inspecting = () => inspector.active;
   // Arrow keys: directions of a drag; in inspect mode they move the crosshair the same way.
   const turn = (key: string, dx: number, dy: number): Shortcut => ({
@@ -78,6 +90,19 @@ export function pageShortcuts(app: ControlledApp, mover: CameraMover, inspector:
       when: inspecting,
       run: () => inspector.inspectCrosshair(),
     },
-    { keys: ['escape'], label: 'Esc', what: 'leave inspect mode', when: inspecting, run: () => inspector.leave() },
+    {
+      keys: ['escape'],
+      label: 'Esc',
+      what: 'leave inspect mode, else dismiss the notices',
+      when: inspecting,
+      run: () => inspector.leave(),
+    },
+    {
+      keys: ['escape'],
+      label: 'Esc',
+      what: 'leave inspect mode, else dismiss the notices',
+      when: () => notices.count > 0,
+      run: () => notices.clearAll(),
+    },
   ];
 }

@@ -1,13 +1,14 @@
 // Notices about the state: each value a link (or set()) asked for that could not be used is named
 // once, in words ("The link's pattern "plaid" was ignored: it is no pattern this page has; using
 // the checkered pattern."), and a notice clears itself once its parameter changes, since it no
-// longer describes the picture. A value is quoted only when it is short plain text; anything else
-// is described, never echoed into the page.
+// longer describes the picture. Two or more from the link fold into one notice ("5 values in this
+// link were ignored"), a line each under Show each. A value is quoted only when it is short plain
+// text; anything else is described, never echoed into the page.
 
 import type { AppEvents } from '../app/app-events';
 import { formatParam, PAGE_PARAM_NAMES, PARAM_NAMES, type ParamName, type ParamWarning } from '../scene/params';
 import type { SceneState } from '../scene/state';
-import type { Notices } from './notices';
+import type { Notice, Notices } from './notices';
 
 export interface NoticedApp extends AppEvents {
   getState(): SceneState;
@@ -39,9 +40,41 @@ interface Followed {
   readonly clear: () => void;
 }
 
+/** One line of the link's folded notice, and the parameter it follows (none for unknown names). */
+interface LinkLine {
+  readonly text: string;
+  readonly param: ParamName | null;
+  readonly baseline: string | null;
+  /** Values the line names (the line of unknown names may name several). */
+  readonly values: number;
+}
+
+const LINK_KEY = 'link-warnings';
+
+/** The head of the link's folded notice. */
+export function linkSummary(count: number): string {
+  return count === 1 ? '1 value in this link was ignored.' : `${count} values in this link were ignored.`;
+}
+
+/** The sentence for names that are no parameter of the page, all in one. */
+function unknownText(unknown: readonly [ParamWarning, WarningSource][]): string | null {
+  const first = unknown[0];
+  if (!first) return null;
+  const names = unknown.map(([w]) => quoted(w.name)).filter((n): n is string => n !== null);
+  const listed = names.length > 0 ? names.join(', ') : 'whose names cannot be shown';
+  const many = unknown.length > 1;
+  const start =
+    first[1] === 'link'
+      ? `The link's ${many ? 'parameters' : 'parameter'}`
+      : `The ${many ? 'parameters' : 'parameter'}`;
+  return `${start} ${listed} ${many ? 'were' : 'was'} ignored: ${many ? 'they are' : 'it is'} no parameter of this page (names are case-sensitive).`;
+}
+
 export class StateNotices {
   private pending: [ParamWarning, WarningSource][] = [];
   private followed = new Map<string, Followed>();
+  private linkLines: LinkLine[] = [];
+  private linkNotice: Notice | null = null;
 
   constructor(
     private readonly notices: Notices,
@@ -67,20 +100,47 @@ export class StateNotices {
   private flush(): void {
     const batch = this.pending;
     this.pending = [];
-    const unknown = batch.filter(([w]) => !isParam(w.name) && !isPageParam(w.name));
+    const fromLink = batch.filter(([, source]) => source === 'link');
+    // Values the app found unusable once it started join the link's notice if there is one.
+    if (fromLink.length > 1 || (fromLink.length > 0 && this.linkNotice?.shown)) this.foldLink(fromLink);
+    else this.showEach(fromLink);
+    this.showEach(batch.filter(([, source]) => source !== 'link'));
+  }
+
+  /** One notice a parameter, and one for all the unknown names. */
+  private showEach(batch: readonly [ParamWarning, WarningSource][]): void {
     for (const [warning, source] of batch) {
       if (isPageParam(warning.name)) this.notices.show(warningText(warning, source), { key: `param:${warning.name}` });
       if (!isParam(warning.name)) continue;
       this.track(`param:${warning.name}`, warning.name, warningText(warning, source));
     }
-    const first = unknown[0];
-    if (!first) return;
-    const names = unknown.map(([w]) => quoted(w.name)).filter((n): n is string => n !== null);
-    const listed = names.length > 0 ? names.join(', ') : 'whose names cannot be shown';
-    const plural = unknown.length > 1 ? 'parameters' : 'parameter';
-    const start = first[1] === 'link' ? `The link's ${plural}` : `The ${plural}`;
-    const text = `${start} ${listed} ${unknown.length > 1 ? 'were' : 'was'} ignored: ${unknown.length > 1 ? 'they are' : 'it is'} no parameter of this page (names are case-sensitive).`;
-    this.notices.show(text, { key: 'param:unknown' });
+    const unknown = unknownText(batch.filter(([w]) => !isParam(w.name) && !isPageParam(w.name)));
+    if (unknown) this.notices.show(unknown, { key: 'param:unknown' });
+  }
+
+  /** The link's warnings as one notice, a line each; a line goes once its parameter changes. */
+  private foldLink(batch: readonly [ParamWarning, WarningSource][]): void {
+    const state = this.app.getState();
+    const lines: LinkLine[] = batch
+      .filter(([w]) => isParam(w.name) || isPageParam(w.name))
+      .map(([w, source]) => {
+        const param = isParam(w.name) ? w.name : null;
+        return { text: warningText(w, source), param, baseline: param ? formatParam(param, state) : null, values: 1 };
+      });
+    const unknown = batch.filter(([w]) => !isParam(w.name) && !isPageParam(w.name));
+    const unknownLine = unknownText(unknown);
+    const named = { text: unknownLine ?? '', param: null, baseline: null, values: unknown.length };
+    const earlier = this.linkNotice?.shown ? this.linkLines : [];
+    this.linkLines = [...earlier, ...lines, ...(unknownLine ? [named] : [])];
+    this.linkNotice = this.notices.show(this.linkHead(), { key: LINK_KEY, details: this.linkTexts() });
+  }
+
+  private linkHead(): string {
+    return linkSummary(this.linkLines.reduce((sum, line) => sum + line.values, 0));
+  }
+
+  private linkTexts(): string[] {
+    return this.linkLines.map((line) => line.text);
   }
 
   private track(key: string, param: ParamName, text: string): void {
@@ -90,6 +150,13 @@ export class StateNotices {
   }
 
   private follow(state: SceneState): void {
+    if (!this.linkNotice?.shown) this.linkLines = [];
+    const kept = this.linkLines.filter((l) => l.param === null || formatParam(l.param, state) === l.baseline);
+    if (kept.length !== this.linkLines.length) {
+      this.linkLines = kept;
+      if (kept.length === 0) this.linkNotice?.clear();
+      else this.linkNotice?.update(this.linkHead(), this.linkTexts());
+    }
     for (const [key, followed] of this.followed) {
       if (formatParam(followed.param, state) === followed.baseline) continue;
       followed.clear();

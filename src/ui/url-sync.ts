@@ -1,5 +1,6 @@
 // Every setting lives in the URL: the address is replaced (never pushed, so the history does not
-// fill up) a moment after the state changes, and "Copy link" copies this moment's picture. Its
+// fill up) at once when the page opens, so that values it ignored are gone from it and a reload is
+// clean, then a moment after each change; "Copy link" copies this moment's picture. Its
 // notice lasts until the picture changes (the link no longer shows it) or a few seconds pass.
 // Page parameters beside the scene's (LinkExtras) ride along in both.
 
@@ -61,14 +62,18 @@ function onLinkChange(app: LinkedApp, extras: LinkExtras, listener: () => void):
 
 export function bindUrlSync(app: LinkedApp, extras: LinkExtras = NO_EXTRAS): void {
   let timer: ReturnType<typeof setTimeout> | null = null;
+  const replace = () => {
+    const link = currentLink(app, extras);
+    if (link !== window.location.href) history.replaceState(history.state, '', link);
+  };
   onLinkChange(app, extras, () => {
     if (timer !== null) return;
     timer = setTimeout(() => {
       timer = null;
-      const link = currentLink(app, extras);
-      if (link !== window.location.href) history.replaceState(history.state, '', link);
+      replace();
     }, DELAY_MS);
   });
+  replace();
 }
 
 /** Copies the link; where the clipboard is refused, shows it selected for copying by hand. */

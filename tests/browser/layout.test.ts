@@ -86,7 +86,7 @@ describe('desktop, 1280 × 800', () => {
     await screenshotPage(app.page, 'layout-desktop-busy');
     expect(await app.page.$$eval('#notices li', (list) => list.length)).toBeGreaterThanOrEqual(2);
     for (const [id, box] of Object.entries(before)) {
-      if (id.startsWith('BUTTON-')) continue; // a notice's own Dismiss buttons
+      if (id.startsWith('BUTTON-') || id === 'dismiss-notices') continue; // the notices' own buttons
       expect(during[id], id).toEqual(box);
     }
     await waitInPage(
@@ -248,7 +248,8 @@ describe('a fixed canvas size', () => {
         })
         .filter((b) => b.width > 0 && b.height > 0),
     );
-    expect(await app.page.$$eval('#notices li', (list) => list.length)).toBe(3);
+    // The link's three ignored values fold into one notice.
+    expect(await app.page.$$eval('#notices > li', (list) => list.length)).toBe(1);
     expect(others.filter((b) => intersects(b, canvas)).map((b) => b.what)).toEqual([]);
     expect(app.problems).toEqual([]);
     await app.page.close();

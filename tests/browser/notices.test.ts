@@ -1,8 +1,9 @@
 // The notice area with real input at 1280 × 800 and 390 × 844: every value a link asks for that
-// cannot be used is named once, in words, and the menus show what is used instead; a notice is
-// never clipped and never moves the picture, clears itself once it stops being true, can be
-// dismissed, and hostile text is described rather than echoed. The video recorder's status
-// reaches the page through it too.
+// cannot be used is named once, in words, and the menus show what is used instead; several fold
+// into one notice, the address drops them at once, and the stack covers at most a quarter of the
+// picture; a notice is never clipped and never moves the picture, clears itself once it stops
+// being true, can be dismissed (one, all, or with Esc), and hostile text is described rather than
+// echoed. The video recorder's status reaches the page through it too.
 
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -16,13 +17,30 @@ beforeAll(async () => {
 });
 afterAll(async () => session?.close());
 
-const notices = (page: Page) => page.$$eval('#notices li span', (list) => list.map((n) => n.textContent ?? ''));
+const notices = (page: Page) =>
+  page.$$eval('#notices > li', (list) => list.map((n) => n.querySelector('span')!.textContent ?? ''));
+/** The lines folded under a notice's Show each. */
+const foldedLines = (page: Page) =>
+  page.$$eval('#notices .notice-details li', (list) => list.map((n) => n.textContent ?? ''));
+
+/** The share of the canvas's area that the notice stack covers. */
+const stackShare = (page: Page) =>
+  page.evaluate(() => {
+    const stack = document.querySelector('.notices')!.getBoundingClientRect();
+    const picture = document.querySelector('#view')!.getBoundingClientRect();
+    const width = Math.max(0, Math.min(stack.right, picture.right) - Math.max(stack.left, picture.left));
+    const height = Math.max(0, Math.min(stack.bottom, picture.bottom) - Math.max(stack.top, picture.top));
+    return (width * height) / (picture.width * picture.height);
+  });
+
+/** Five values no scene can use, as a new user met them. */
+const FIVE_BAD = 'animate=0&aa=0&eye=NaN,0,0&target=1,2&light=500,500&shininess=0&spinSpeed=1e30';
 const selected = (page: Page) =>
   page.$eval('#pattern', (s) => (s as HTMLSelectElement).selectedOptions[0]?.textContent);
 
 /** Notices whose text is cut off: taller than their box, or not wholly on screen. */
 const clipped = (page: Page) =>
-  page.$$eval('#notices li', (list) =>
+  page.$$eval('#notices > li', (list) =>
     list
       .filter((li) => {
         const r = li.getBoundingClientRect();
@@ -87,22 +105,72 @@ for (const layout of ['desktop', 'phone'] as const) {
       expect(await notices(app.page)).toEqual([]);
     });
 
-    it('name each ignored value of a link once, and never move the picture', async () => {
+    it('fold the ignored values of a link into one notice, within a quarter of the picture', async () => {
       await reopen('animate=0&aa=0');
       const canvas = await boxOf(app.page, '#view');
-      await reopen('animate=0&aa=0&fov=wide&R=-2&view=xray&FOO=1&bar=2&pattern=plaid&light=1');
+      await reopen(FIVE_BAD);
       expect(await boxOf(app.page, '#view')).toEqual(canvas);
-      const said = await notices(app.page);
-      for (const name of ['fov "wide"', 'R "-2"', 'view "xray"', 'pattern "plaid"', 'light "1"']) {
+      expect(await notices(app.page)).toEqual(['5 values in this link were ignored.']);
+      // Show each, by keyboard on the desktop and by touch on the phone.
+      if (layout === 'phone') {
+        const summary = await boxOf(app.page, '#notices summary');
+        expect(summary.height).toBeGreaterThanOrEqual(44);
+        await app.page.touchscreen.tap(summary.x + summary.width / 2, summary.y + summary.height / 2);
+      } else {
+        await app.page.focus('#notices summary');
+        await app.page.keyboard.press('Enter');
+      }
+      await waitInPage(
+        app.page,
+        'the lines to unfold',
+        () => document.querySelector('#notices details')!.hasAttribute('open'),
+        [],
+      );
+      const lines = await foldedLines(app.page);
+      for (const name of ['eye "NaN,0,0"', 'target "1,2"', 'light "500,500"', 'shininess "0"', 'spinSpeed "1e30"']) {
         expect(
-          said.filter((text) => text.includes(`The link's ${name} was ignored`)),
+          lines.filter((text) => text.startsWith(`The link's ${name} was ignored`)),
           name,
         ).toHaveLength(1);
       }
-      expect(said.filter((text) => text.includes('"FOO", "bar" were ignored'))).toHaveLength(1);
-      expect(said).toHaveLength(6);
+      expect(lines).toHaveLength(5);
+      const share = await stackShare(app.page);
+      console.log(`notice stack, ${layout}, five values unfolded: ${(share * 100).toFixed(1)} % of the picture`);
+      expect(share).toBeLessThanOrEqual(0.25);
       expect(await clipped(app.page)).toEqual([]);
       await screenshotPage(app.page, `notices-many-${layout}`);
+      // The address already drops what was ignored, so a reload is clean.
+      const asked = new URLSearchParams(FIVE_BAD);
+      const shown = new URLSearchParams(await app.page.evaluate(() => location.search));
+      for (const name of ['eye', 'target', 'light', 'shininess', 'spinSpeed']) {
+        expect(shown.get(name), name).not.toBe(asked.get(name));
+      }
+      await app.page.reload({ waitUntil: 'load' });
+      await app.page.evaluate(() => window.torusApp.ready);
+      expect(await notices(app.page)).toEqual([]);
+      expect(app.problems).toEqual([]);
+    });
+
+    it('close all at once with Esc or Dismiss all', async () => {
+      await reopen(`${FIVE_BAD}&pattern=plaid&FOO=1`);
+      await app.page.evaluate(() => window.torusApp.set({ fov: 'wide' }));
+      await waitInPage(app.page, 'two notices', () => document.querySelectorAll('#notices > li').length === 2, []);
+      expect((await notices(app.page))[0]).toBe('7 values in this link were ignored.');
+      if (layout === 'phone') {
+        const all = await boxOf(app.page, '#dismiss-notices');
+        expect(all.height).toBeGreaterThanOrEqual(44);
+        await app.page.touchscreen.tap(all.x + all.width / 2, all.y + all.height / 2);
+      } else {
+        await app.page.focus('#view');
+        await app.page.keyboard.press('Escape');
+      }
+      await waitInPage(
+        app.page,
+        'every notice to go',
+        () => document.querySelectorAll('#notices > li').length === 0,
+        [],
+      );
+      expect(await app.page.$eval('#dismiss-notices', (b) => (b as HTMLElement).hidden)).toBe(true);
       expect(app.problems).toEqual([]);
     });
   });

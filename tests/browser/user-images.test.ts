@@ -104,6 +104,14 @@ describe('an image wider than the GPU allows', () => {
   it('is scaled down to fit, and says so', async () => {
     await upload(app.page, files.wide);
     await untilPattern(app.page, 'image-2', 'the wide image to be chosen');
+    // The notices of the files that failed before go once this one loads.
+    await waitInPage(
+      app.page,
+      'the notices of failed files to go',
+      () =>
+        ![...document.querySelectorAll('#notices li span')].some((n) => /could not be|is empty/.test(n.textContent)),
+      [],
+    );
     expect((await notices(app.page)).join('\n')).toMatch(
       /9000×8, larger than this GPU allows \(8192\); it was scaled down/,
     );
