@@ -91,13 +91,15 @@ app.on('fatal', ({ message }) => {
   showFatalError(fatalPanel, canvas, message);
 });
 
-const frameStats = new FrameStats(new Readout(element<HTMLElement>('#frame-stats')));
+const frameStats = new FrameStats(
+  new Readout(element<HTMLElement>('#frame-readings'), element<HTMLElement>('#frame-stats')),
+);
 app.on('frame', ({ milliseconds, gpu, scale }) => {
   frameStats.note({ scale: `${Math.round(scale * 100)} %` });
   frameStats.record(milliseconds, gpu);
 });
-frameStats.show(parsed.state.stats);
-app.on('state', ({ state }) => frameStats.show(state.stats));
+frameStats.show(parsed.state.stats, parsed.state.animate);
+app.on('state', ({ state }) => frameStats.show(state.stats, state.animate));
 
 bindControls(
   app,

@@ -1,5 +1,6 @@
 // What frames cost the machine beyond their pixels: with nothing animating and nothing changing
-// the app submits no GPU work at all, and drawing frames creates no GPU objects. Both are counted
+// the app submits no GPU work at all, and drawing frames creates no GPU objects; the frame-time
+// readout's figures agree with each other, it is never empty, and its legend is a key press away. Both are counted
 // by wrapping the WebGPU prototypes before the page's script runs. Each test first waits for the
 // state it needs (the loop gone idle, frames drawn); only "nothing over 2 s of idle" is timed, a
 // bound that holds however slow the machine is.
@@ -7,6 +8,7 @@
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession } from './support/browser-session';
+import { boxOf, screenshotPage } from './support/layout';
 import { waitForFrames, waitForIdle, waitInPage } from './support/waits';
 
 const CREATORS = [
@@ -126,35 +128,68 @@ describe('no per-frame allocation', () => {
 });
 
 describe('frame-time display', () => {
-  it('shows the frame interval, the rate from the same clock and the GPU time, beside the canvas', async () => {
+  const readings = (page: Page) => page.$eval('#frame-readings', (el) => el.textContent ?? '');
+
+  it('shows the frame interval, the rate from the same clock and the GPU time of the same frames', async () => {
     const app = await session.open('size=96x96&stats=1');
     await waitInPage(
       app.page,
       'the frame-time display to show frames per second',
-      () => /\d fps/.test(document.querySelector('#frame-stats')?.textContent ?? ''),
+      () => /\d fps/.test(document.querySelector('#frame-readings')?.textContent ?? ''),
       [],
     );
-    const text = await app.page.$eval('#frame-stats', (el) => el.textContent ?? '');
-    const reading = /^frame (\d+\.\d) ms · rate (\d+\.\d) fps · GPU (\d+\.\d) ms( \(wall\))?( · scale \d+ %)?$/.exec(
-      text,
-    );
+    const text = await readings(app.page);
+    const reading =
+      /^frame (\d+\.\d) ms · rate (\d+\.\d) fps · GPU (\d+\.\d) ms( \(wall\))?(, behind)?( · scale \d+ %)?$/.exec(text);
     expect(reading, text).not.toBeNull();
-    const [interval, rate] = [Number(reading![1]), Number(reading![2])];
+    const [interval, rate, gpu] = [Number(reading![1]), Number(reading![2]), Number(reading![3])];
     // One clock for both: the rate is the inverse of the interval, to the digits shown.
     expect(Math.abs(rate - 1000 / interval)).toBeLessThanOrEqual(0.05 + (1000 / interval ** 2) * 0.05);
+    // The GPU time never exceeds the interval unless the readout says the GPU is behind.
+    expect(gpu <= interval || reading![5] !== undefined, text).toBe(true);
     const overlaps = await app.page.evaluate(() => {
       const a = document.querySelector('#frame-stats')!.getBoundingClientRect();
       const b = document.querySelector('#view')!.getBoundingClientRect();
       return a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
     });
     expect(overlaps).toBe(false);
-    await app.page.evaluate(() => window.torusApp.set({ animate: '0' }));
+    await app.page.keyboard.press(' ');
     await waitInPage(
       app.page,
-      'the frame-time display to say idle',
-      () => /idle/.test(document.querySelector('#frame-stats')?.textContent ?? ''),
+      'the frame-time display to say paused',
+      () => /^paused · GPU \d+\.\d ms/.test(document.querySelector('#frame-readings')?.textContent ?? ''),
       [],
     );
+    expect(app.problems).toEqual([]);
+    await app.page.close();
+  });
+
+  it('is never an empty box, and explains each figure in a legend the keyboard reaches', async () => {
+    const app = await session.open('size=96x96&stats=1&animate=0', { width: 640, height: 480 });
+    await waitInPage(
+      app.page,
+      'the readout to say paused',
+      () => document.querySelector('#frame-readings')!.textContent === 'paused',
+      [],
+    );
+    const box = await boxOf(app.page, '#frame-stats');
+    expect(box.width).toBeGreaterThan(40);
+    await screenshotPage(app.page, 'readout-paused');
+    // From the picture, Tab reaches the legend's button; Enter opens it.
+    await app.page.focus('#view');
+    await app.page.keyboard.press('Tab');
+    expect(await app.page.evaluate(() => document.activeElement?.closest('.frame-legend') !== null)).toBe(true);
+    await app.page.keyboard.press('Enter');
+    await waitInPage(
+      app.page,
+      'the legend to open',
+      () => document.querySelector('.frame-legend')!.hasAttribute('open'),
+      [],
+    );
+    const terms = await app.page.$$eval('.frame-legend dt', (list) => list.map((t) => t.textContent));
+    for (const word of ['frame', 'rate', 'GPU', 'behind', 'scale', 'paused', 'idle']) expect(terms).toContain(word);
+    expect(await app.page.$eval('.frame-legend summary', (s) => s.textContent)).toMatch(/What the figures mean/);
+    await screenshotPage(app.page, 'readout-legend');
     expect(app.problems).toEqual([]);
     await app.page.close();
   });
