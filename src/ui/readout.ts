@@ -1,6 +1,7 @@
 // A one-line readout of named values ("frame 33.3 ms · rate 30.0 fps · GPU 12.1 ms"), each a
 // label and a value in a slot of its own, for the frame-time display, after an optional word
-// ("paused"), in the order given; slots a reading leaves out are taken out until they come back. It floats over the stage's corner, so nothing else moves when it changes.
+// ("paused"), in the order given; slots a reading leaves out are taken out until they come back.
+// It floats over the stage's corner, so nothing else moves when it changes.
 
 export type Readings = Readonly<Record<string, string>>;
 
