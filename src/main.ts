@@ -188,6 +188,7 @@ bindExport(
 bindVideoControls(
   {
     size: element<HTMLInputElement>('#video-size'),
+    sizeProblem: element<HTMLElement>('#video-size-problem'),
     fps: element<HTMLSelectElement>('#video-fps'),
     quality: element<HTMLSelectElement>('#video-quality'),
     format: element<HTMLSelectElement>('#video-format'),

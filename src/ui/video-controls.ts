@@ -1,12 +1,16 @@
 // "Save video": one turn of the spin at the size, frame rate, quality and format chosen, with a
-// progress bar and Cancel. The button says beforehand when there is no turn to record or no
-// encoder; the recording itself (video-recording.ts, the recorder, the muxer) loads on the first
-// save. No GPU calls here.
+// progress bar and Cancel. The size is a typed field under the one rule for typed values
+// (typed-field.ts): the note under the button follows it as it is typed, and Save waits for a
+// size it can use. The button says beforehand when there is no turn to record or no encoder; the
+// recording itself (video-recording.ts, the recorder, the muxer) loads on the first save. No GPU
+// calls here.
 
 import type { AppEvents } from '../app/app-events';
 import type { ImageSeries } from '../app/offscreen-pictures';
 import { planTurn, type TurnFrames } from '../scene/turn-frames';
 import type { SceneState } from '../scene/state';
+import { TypedField } from './typed-field';
+import { checkVideoSize, type VideoSizeValue } from './video-size';
 
 export interface VideoApp extends AppEvents {
   readonly maxImageSize: number;
@@ -16,6 +20,8 @@ export interface VideoApp extends AppEvents {
 
 export interface VideoElements {
   readonly size: HTMLInputElement;
+  /** Under the size field: why a typed size cannot be used, and one that can. */
+  readonly sizeProblem: HTMLElement;
   readonly fps: HTMLSelectElement;
   readonly quality: HTMLSelectElement;
   readonly format: HTMLSelectElement;
@@ -28,9 +34,10 @@ export interface VideoElements {
   readonly status: HTMLElement;
 }
 
-/** What the note says of a turn that can be recorded. */
-export function describeTurn(frames: TurnFrames): string {
-  const turn = `One turn: ${frames.count} frames, ${frames.turnSeconds.toFixed(2)} s`;
+/** What the note says of a turn that can be recorded, at `size` where one is given. */
+export function describeTurn(frames: TurnFrames, size?: VideoSizeValue): string {
+  const at = size ? ` at ${size.width} × ${size.height}` : '';
+  const turn = `One turn${at}: ${frames.count} frames, ${frames.turnSeconds.toFixed(2)} s`;
   if (frames.openMotions.length === 0) return `${turn}; the video loops.`;
   const [what, are, they] =
     frames.openMotions.length === 1
@@ -47,11 +54,19 @@ export function bindVideoControls(elements: VideoElements, app: VideoApp): void 
   const plan = () => planTurn(app.getState(), Number(fps.value));
   const reflect = (): void => {
     const turn = plan();
+    const typed = sizeField.checked;
     if (encoderMissing)
       note.textContent = 'Saving video needs WebCodecs, which this browser lacks; Save PNG still works.';
-    else note.textContent = turn.ok ? describeTurn(turn.frames) : turn.reason;
-    save.disabled = recording !== null || encoderMissing || !turn.ok;
+    else if (!turn.ok) note.textContent = turn.reason;
+    else if (!typed.ok) note.textContent = 'Save video waits for a size it can use (see above).';
+    else note.textContent = describeTurn(turn.frames, typed.value);
+    save.disabled = recording !== null || encoderMissing || !turn.ok || !typed.ok;
   };
+  const sizeField = new TypedField(size, elements.sizeProblem, {
+    check: (text) => checkVideoSize(text, app.maxImageSize),
+    apply: reflect,
+  });
+  sizeField.onCheck(reflect);
   const setBusy = (busy: AbortController | null): void => {
     recording = busy;
     for (const input of [size, fps, quality, format]) input.disabled = busy !== null;
@@ -63,8 +78,9 @@ export function bindVideoControls(elements: VideoElements, app: VideoApp): void 
 
   const record = async (): Promise<void> => {
     const turn = plan();
-    if (!turn.ok) {
-      status.textContent = turn.reason;
+    const typed = sizeField.checked;
+    if (!turn.ok || !typed.ok) {
+      status.textContent = turn.ok ? 'The video size cannot be used.' : turn.reason;
       return;
     }
     const controller = new AbortController();
@@ -72,7 +88,11 @@ export function bindVideoControls(elements: VideoElements, app: VideoApp): void 
     status.textContent = 'Preparing the video…';
     try {
       const { recordVideo } = await import('./video-recording');
-      const choices = { size: size.value, quality: quality.value, format: format.value };
+      const choices = {
+        size: `${typed.value.width}x${typed.value.height}`,
+        quality: quality.value,
+        format: format.value,
+      };
       await recordVideo(app, turn.frames, choices, progress, status, controller.signal);
     } catch (error) {
       status.textContent = `The video recorder could not be loaded: ${error instanceof Error ? error.message : String(error)}`;

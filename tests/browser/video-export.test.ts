@@ -11,6 +11,7 @@ import { BrowserSession, afterTwoFrames, type AppPage } from './support/browser-
 import { OUTPUT_DIR, saveScreenshot } from './support/golden';
 import { assertNotBlank, readCanvas, type Image } from './support/images';
 import { followDownloads, type Downloads } from './support/downloads';
+import { screenshotPage } from './support/layout';
 import { decodeVideo } from './support/video-reader';
 
 let session: BrowserSession;
@@ -140,7 +141,7 @@ describe('Save video', () => {
     const { page } = app;
     await typeSize(page, '96x96');
     await page.select('#video-fps', '12');
-    expect(await note(page)).toBe('One turn: 12 frames, 1.00 s; the video loops.');
+    expect(await note(page)).toBe('One turn at 96 × 96: 12 frames, 1.00 s; the video loops.');
     const before = await frameCount(page);
     const said = await pressSave(page);
     console.log(said);
@@ -186,7 +187,7 @@ describe('Save video', () => {
     await page.evaluate(() => window.torusApp.set({ spinSpeed: '350' }));
     await typeSize(page, '96x96');
     await page.select('#video-fps', '12');
-    expect(await note(page)).toBe('One turn: 12 frames, 1.03 s; the video loops.');
+    expect(await note(page)).toMatch(/^One turn at \d+ × \d+: 12 frames, 1\.03 s; the video loops\.$/);
     for (const [format, codec, file] of [
       ['webm-av1', 'av1', 'torus-turn-96x96-12fps-av1.webm'],
       ['mp4-avc', 'avc', 'torus-turn-96x96-12fps-avc.mp4'],
@@ -252,29 +253,60 @@ describe('Save video', () => {
     expect(await page.$eval('#save-video', (b) => b.getAttribute('aria-describedby'))).toBe('video-note');
     await page.evaluate(() => window.torusApp.set({ spinSpeed: '360', tiltSpeed: '90' }));
     expect(await saveDisabled(page)).toBe(false);
-    expect(await note(page)).toBe(
-      'One turn: 12 frames, 1.00 s. The tilt also moves and is not back where it started after one turn, so the loop jumps.',
+    expect(await note(page)).toMatch(
+      /^One turn at \d+ × \d+: 12 frames, 1\.00 s\. The tilt also moves and is not back where it started after one turn, so the loop jumps\.$/,
     );
     await page.evaluate(() => window.torusApp.set({ tiltSpeed: '720' }));
     expect(await note(page)).toMatch(/the video loops\.$/);
     await page.evaluate(() => window.torusApp.set({ tiltSpeed: '0' }));
   });
 
-  it('refuses odd sizes and sizes over the GPU limit with a clear message', async () => {
+  it('checks the size as it is typed, with a reason and a size that can be used, before Save', async () => {
     const { page } = app;
     const limit = await page.evaluate(() =>
       navigator.gpu.requestAdapter().then((a) => a!.limits.maxTextureDimension2D),
     );
-    for (const [typed, message] of [
-      ['97x96', /97 × 96 has an odd side.*try 96 × 96\.$/],
-      [`${limit + 2}x64`, new RegExp(`larger than this GPU renders: at most \\d+ pixels a side\\.$`)],
-      ['large', /"large" is not a video size/],
+    const problem = () => page.$eval('#video-size-problem', (p) => ((p as HTMLElement).hidden ? null : p.textContent));
+    const invalid = () => page.$eval('#video-size', (i) => i.getAttribute('aria-invalid'));
+    await typeSize(page, '96x96');
+    await page.keyboard.press('Enter');
+    expect(await page.$eval('#video-size', (i) => i.getAttribute('aria-describedby'))).toContain('video-size-problem');
+    for (const [typed, reason, suggestion] of [
+      ['abc', /^"abc" is not a video size/, '96x96'],
+      ['321x181', /^321 × 181 has an odd side/, '320x180'],
+      ['99999x99999', /^99999 × 99999 is larger than this GPU renders/, `${limit}x${limit}`],
+      ['0x0', /^0 × 0 is too small/, '16x16'],
     ] as const) {
+      // Typed, not yet applied: the field says so at once, Save waits, the note says why.
       await typeSize(page, typed);
-      expect(await pressSave(page)).toMatch(message);
-      expect(await saveDisabled(page)).toBe(false);
+      expect(await invalid(), typed).toBe('true');
+      expect(await problem(), typed).toMatch(reason);
+      expect(await problem(), typed).toMatch(new RegExp(`Use ${suggestion}$`));
+      expect(await saveDisabled(page), typed).toBe(true);
+      expect(await note(page), typed).toBe('Save video waits for a size it can use (see above).');
+      if (typed === '321x181') await screenshotPage(page, 'video-size-invalid');
     }
-    expect(downloads.listed().filter((name) => name.startsWith('torus-turn-97'))).toEqual([]);
+    // Leaving the field keeps the bad value to be fixed; Esc puts back the last good one.
+    await page.keyboard.press('Tab');
+    expect(await invalid()).toBe('true');
+    await page.focus('#video-size');
+    await page.keyboard.press('Escape');
+    expect(await page.$eval('#video-size', (i) => (i as HTMLInputElement).value)).toBe('96x96');
+    expect([await invalid(), await problem(), await saveDisabled(page)]).toEqual([null, null, false]);
+    // The suggestion is one click away.
+    await typeSize(page, '321x181');
+    await page.click('#video-size-problem .suggestion');
+    expect(await page.$eval('#video-size', (i) => (i as HTMLInputElement).value)).toBe('320x180');
+    expect(await note(page)).toMatch(/^One turn at 320 × 180: /);
+    // A good value shows in the note as it is typed, and is applied on Enter.
+    await typeSize(page, '1280x720');
+    expect(await note(page)).toMatch(/^One turn at 1280 × 720: /);
+    expect(await saveDisabled(page)).toBe(false);
+    await page.keyboard.press('Enter');
+    await page.keyboard.type('x');
+    await page.keyboard.press('Escape');
+    expect(await page.$eval('#video-size', (i) => (i as HTMLInputElement).value)).toBe('1280x720');
+    expect(downloads.listed().filter((name) => /torus-turn-(321|99999|0x)/.test(name))).toEqual([]);
     expect(app.problems).toEqual([]);
   });
 

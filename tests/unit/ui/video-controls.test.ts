@@ -8,6 +8,9 @@ const turn = { fps: 30, turnSeconds: 12, count: 360 };
 describe('describeTurn', () => {
   it('says the video loops when only the spin moves', () => {
     expect(describeTurn({ ...turn, openMotions: [] })).toBe('One turn: 360 frames, 12.00 s; the video loops.');
+    expect(describeTurn({ ...turn, openMotions: [] }, { width: 640, height: 360 })).toBe(
+      'One turn at 640 × 360: 360 frames, 12.00 s; the video loops.',
+    );
   });
 
   it('names the motion that breaks the loop, one or both', () => {
