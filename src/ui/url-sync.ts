@@ -7,7 +7,7 @@
 import type { AppEvents } from '../app/app-events';
 import { formatQuery } from '../scene/params';
 import { BUILT_IN_PATTERNS, type SceneState } from '../scene/state';
-import type { Notices } from './notices';
+import type { NoticeAction, Notices } from './notices';
 
 export interface LinkedApp extends AppEvents {
   /** This moment's picture as a state that stands still (a fitted camera stays fitted). */
@@ -76,7 +76,21 @@ export function bindUrlSync(app: LinkedApp, extras: LinkExtras = NO_EXTRAS): voi
   replace();
 }
 
-/** Copies the link; where the clipboard is refused, shows it selected for copying by hand. */
+/** What the notice of a copied link says it carries. */
+export const LINK_CARRIES = {
+  playing: 'it plays from the pose on screen when you copied it',
+  still: 'it opens paused at this picture',
+  stillAfterPlaying: 'it opens paused at the pose on screen when you first copied',
+} as const;
+
+export const COPY_STILL = 'Copy a still link';
+
+/**
+ * Copies the link; where the clipboard is refused, shows it selected for copying by hand. The
+ * notice says what the link carries: while the torus plays, a link that plays from this pose, with
+ * one click to copy the same pose paused instead (the picture exactly, as links promise while
+ * paused); while paused, this picture.
+ */
 export function bindCopyLink(
   button: HTMLButtonElement,
   field: HTMLInputElement,
@@ -92,26 +106,35 @@ export function bindCopyLink(
       copied = null;
     }
   });
-  const copy = async (): Promise<void> => {
-    const link = currentLink(app, extras);
-    history.replaceState(history.state, '', link);
-    const own = showsOwnImage(app.stillState())
-      ? ' Your own image stays on this device: the link opens with a built-in pattern instead.'
-      : '';
+  const put = async (link: string, head: string, carries: string, own: boolean, action?: NoticeAction) => {
+    const ownWords = own ? ' Your own image stays on this device: the link opens with a built-in pattern instead.' : '';
+    const options = { key: 'link', kind: 'news', ...(action ? { action } : {}) } as const;
     try {
       await navigator.clipboard.writeText(link);
       field.hidden = true;
-      notices.show(`Link copied.${own}`, { key: 'link', kind: 'news' });
+      notices.show(`${head}: ${carries}.${ownWords}`, options);
     } catch {
       field.value = link;
       field.hidden = false;
       field.select();
-      notices.show(`Copy the link from the field below the button (the clipboard was not available).${own}`, {
-        key: 'link',
-        kind: 'news',
-      });
+      const by = 'Copy the link from the field below the button (the clipboard was not available)';
+      notices.show(`${by}; ${carries}.${ownWords}`, options);
     }
     copied = link;
+  };
+  const copy = async (): Promise<void> => {
+    // The pose of this moment, captured once: the still link is the same picture.
+    const state = app.stillState();
+    const params = extras.params();
+    const link = stateLink(window.location, state, params);
+    history.replaceState(history.state, '', link);
+    const own = showsOwnImage(state);
+    if (!state.animate) return put(link, 'Link copied', LINK_CARRIES.still, own);
+    const still = stateLink(window.location, { ...state, animate: false }, params);
+    await put(link, 'Link copied', LINK_CARRIES.playing, own, {
+      label: COPY_STILL,
+      run: () => void put(still, 'Still link copied', LINK_CARRIES.stillAfterPlaying, own),
+    });
   };
   button.addEventListener('click', () => void copy());
 }

@@ -4,11 +4,11 @@
 
 import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { BrowserSession, type AppPage } from './support/browser-session';
+import { appState, BrowserSession, type AppPage } from './support/browser-session';
 import { OUTPUT_DIR } from './support/golden';
 import { compareImages, readCanvas, readPng } from './support/images';
 import { followDownloads, type Downloads } from './support/downloads';
-import { waitInPage } from './support/waits';
+import { waitForFrames, waitForIdle, waitInPage } from './support/waits';
 
 let session: BrowserSession;
 let app: AppPage;
@@ -68,7 +68,7 @@ describe('Copy link', () => {
     await waitInPage(
       app.page,
       'the notice that the link was copied',
-      () => document.querySelector('#notices')?.textContent === 'Link copied.×',
+      () => document.querySelector('#notices')?.textContent === 'Link copied: it opens paused at this picture.×',
       [],
     );
     const link = await app.page.evaluate(() => navigator.clipboard.readText());
@@ -79,6 +79,53 @@ describe('Copy link', () => {
     expect(compareImages(reopened, original, 0).differing).toBe(0);
     expect(copy.problems).toEqual([]);
     await copy.page.close();
+  });
+
+  it('says a link copied while playing plays from this pose, and copies that pose paused in one click', async () => {
+    const { page } = app;
+    const clipboard = () => page.evaluate(() => navigator.clipboard.readText());
+    if ((await appState(page)).animate === '0') await page.click('#pause');
+    await waitInPage(page, 'the torus to play', () => window.torusApp.state().animate === '1', []);
+    await waitForFrames(page, await page.evaluate(() => window.torusApp.debug.frameCount()), 3);
+    await page.click('#copy-link');
+    await waitInPage(
+      page,
+      'the notice that the link plays',
+      () =>
+        /^Link copied: it plays from the pose on screen when you copied it\./.test(
+          document.querySelector('#notices li span')?.textContent ?? '',
+        ),
+      [],
+    );
+    const playing = new URL(await clipboard()).searchParams;
+    await page.click('#notices .notice-action');
+    await waitInPage(
+      page,
+      'the notice that the still link was copied',
+      () => /^Still link copied: it opens paused/.test(document.querySelector('#notices li span')?.textContent ?? ''),
+      [],
+    );
+    const still = new URL(await clipboard()).searchParams;
+    // The same pose, paused.
+    expect(still.get('animate')).toBe('0');
+    expect(playing.get('animate')).not.toBe('0');
+    const without = (params: URLSearchParams) => [...params].filter(([name]) => name !== 'animate');
+    expect(without(still)).toEqual(without(playing));
+    // The playing link plays; the still one stands still on the picture of that pose, exactly.
+    const moving = await session.open(playing.toString(), VIEWPORT);
+    await waitForFrames(moving.page, await moving.page.evaluate(() => window.torusApp.debug.frameCount()), 3);
+    await moving.page.close();
+    const opened = await session.open(still.toString(), VIEWPORT);
+    await waitForIdle(opened.page);
+    const reopened = await readCanvas(opened.page);
+    expect((await appState(opened.page)).spin).toBe(playing.get('spin'));
+    expect(opened.problems).toEqual([]);
+    await opened.page.close();
+    // This page, paused and given the still link's pose, shows the same picture.
+    await page.bringToFront();
+    await page.click('#pause');
+    await page.evaluate((params) => window.torusApp.set(params), Object.fromEntries(still));
+    expect(compareImages(reopened, await readCanvas(page), 0).differing).toBe(0);
   });
 });
 
