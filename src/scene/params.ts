@@ -209,10 +209,14 @@ export function paramWarning(name: string, value: string | null, reason: string,
 export function applyParams(base: SceneState, input: Iterable<readonly [string, unknown]>): ApplyResult {
   const warnings: ParamWarning[] = [];
   const next: Record<string, unknown> = { ...base };
-  const seen = new Set<string>();
+  const seen = new Map<string, unknown>();
   for (const [name, raw] of input) {
-    if (seen.has(name)) continue;
-    seen.add(name);
+    if (seen.has(name)) {
+      // A repeated scene parameter is named, so that the value the user meant is not lost silently.
+      if (isParamName(name)) warnings.push(repeatWarning(name, inputText(raw), inputText(seen.get(name))));
+      continue;
+    }
+    seen.set(name, raw);
     if (PAGE_PARAM_NAMES.includes(name)) continue;
     if (!isParamName(name)) {
       warnings.push(paramWarning(name, null, 'is no parameter of this page (names are case-sensitive)', null));
@@ -229,6 +233,12 @@ export function applyParams(base: SceneState, input: Iterable<readonly [string, 
   }
   const state = next as unknown as SceneState;
   return { state: enforceInvariants(state, base, warnings), warnings };
+}
+
+/** A second value of `name` in one query: the first one counts. */
+function repeatWarning(name: ParamName, value: string | null, first: string | null): ParamWarning {
+  const firstShown = first !== null && /^[\w .,+-]{1,40}$/.test(first) ? ` (${first})` : '';
+  return paramWarning(name, value, `repeats ${name}; the first one${firstShown} counts`, null);
 }
 
 function enforceInvariants(state: SceneState, base: SceneState, warnings: ParamWarning[]): SceneState {

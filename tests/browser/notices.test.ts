@@ -186,6 +186,15 @@ describe('notices at 1280 × 800', () => {
     await app.page.close();
   });
 
+  it('name a repeated parameter whose later value was ignored', async () => {
+    const app = await session.open('animate=0&size=64x64&pattern=waves&pattern=geometric');
+    expect(await notices(app.page)).toEqual([
+      'The link\'s pattern "geometric" was ignored: it repeats pattern; the first one (waves) counts.',
+    ]);
+    expect(await selected(app.page)).toBe('Waves');
+    await app.page.close();
+  });
+
   it("show the video recorder's progress and outcome in the notice area, one notice", async () => {
     const app = await session.open('animate=0&size=64x64&spinSpeed=360', { width: 1280, height: 800 });
     const client = await app.page.createCDPSession();

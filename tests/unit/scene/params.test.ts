@@ -59,13 +59,20 @@ describe('parseQuery', () => {
     expect(state.eye).toEqual([1, 2, 3]);
   });
 
-  it('takes the first of repeated names, and names are case-sensitive', () => {
-    const { state, warnings } = parseQuery('fov=30&fov=60&FOV=90');
+  it('takes the first of repeated names, names the ones it ignored, and names are case-sensitive', () => {
+    const { state, warnings } = parseQuery('fov=30&fov=60&FOV=90&FOV=1');
     expect(state.fov).toBe(30);
     expect(warnings.map((w) => w.message)).toEqual([
+      'Ignored fov="60": it repeats fov; the first one (30) counts.',
       'Ignored "FOV": it is no parameter of this page (names are case-sensitive).',
     ]);
-    expect(warnings[0]).toMatchObject({ name: 'FOV', value: null, using: null });
+    expect(warnings[1]).toMatchObject({ name: 'FOV', value: null, using: null });
+    const markup = parseQuery('pattern=waves&pattern=%3Cb%3E').warnings[0];
+    expect(markup).toMatchObject({
+      name: 'pattern',
+      value: '<b>',
+      reason: 'repeats pattern; the first one (waves) counts',
+    });
   });
 
   const bad: [string, keyof SceneState][] = [
