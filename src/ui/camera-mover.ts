@@ -1,7 +1,7 @@
 // Moves the camera for the pointer and keyboard controls: orbit, zoom within the zoom limits, and
 // pan, each sent to the app at once (the frame loop decides when to draw). With glide on, a drag
-// that ends while moving keeps turning and slows to a stop; under prefers-reduced-motion, and at
-// any new input, it stops at once.
+// that ends while moving keeps turning and slows to a stop, at most MAX_GLIDE_DEGREES further
+// however fast the flick; under prefers-reduced-motion, and at any new input, it stops at once.
 
 import type { Vec3 } from '../math/vec3';
 import { orbitEye, panView, unitsPerPixel } from '../scene/orbit';
@@ -19,6 +19,12 @@ export interface CameraApp {
 const GLIDE_TAU_MS = 280;
 /** Below this speed (degrees per millisecond) a glide stops, and a release starts none. */
 const GLIDE_MIN_SPEED = 0.004;
+/**
+ * The farthest a glide carries the camera on from a release. A glide at speed v covers v·τ in
+ * all, so the speed is capped at this over τ: a quick 240 px flick (96° of drag) carries 45°, not
+ * the 180° it would at its own speed.
+ */
+export const MAX_GLIDE_DEGREES = 45;
 /** Only the motion of the last moments before a release counts for its speed. */
 const VELOCITY_WINDOW_MS = 80;
 
@@ -80,7 +86,10 @@ export class CameraMover {
       moves.reduce((sum, move) => sum + move.azimuth, 0) / span,
       moves.reduce((sum, move) => sum + move.elevation, 0) / span,
     ];
-    if (Math.hypot(...speed) < GLIDE_MIN_SPEED) return;
+    const magnitude = Math.hypot(...speed);
+    if (magnitude < GLIDE_MIN_SPEED) return;
+    const fastest = MAX_GLIDE_DEGREES / GLIDE_TAU_MS;
+    if (magnitude > fastest) speed = [(speed[0] * fastest) / magnitude, (speed[1] * fastest) / magnitude];
     let last = now;
     const step = (time: number) => {
       const dt = Math.max(0, time - last);

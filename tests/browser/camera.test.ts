@@ -8,7 +8,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { orbitPose } from '../../src/scene/orbit';
 import { length, sub, type Vec3 } from '../../src/math/vec3';
 import { appState, afterTwoFrames, BrowserSession, type AppPage } from './support/browser-session';
-import { waitInPage } from './support/waits';
+import { pollUntil, waitInPage } from './support/waits';
 import { saveScreenshot } from './support/golden';
 import { readCanvas } from './support/images';
 import { DESKTOP, phone } from './support/layout';
@@ -40,7 +40,7 @@ const touch = (client: CDPSession, type: 'touchStart' | 'touchMove' | 'touchEnd'
  * A quick drag to the right by real mouse events, sent without waiting between them so that the
  * release follows the last move as closely as a flick's does.
  */
-async function flick(page: Page): Promise<void> {
+async function flick(page: Page, steps = 6): Promise<void> {
   const { x, y } = await canvasCentre(page);
   const client = await page.createCDPSession();
   const send = (type: 'mousePressed' | 'mouseMoved' | 'mouseReleased', dx: number) =>
@@ -55,8 +55,8 @@ async function flick(page: Page): Promise<void> {
   await send('mouseMoved', 0);
   await Promise.all([
     send('mousePressed', 0),
-    ...[1, 2, 3, 4, 5, 6].map((k) => send('mouseMoved', 30 * k)),
-    send('mouseReleased', 180),
+    ...Array.from({ length: steps }, (_, k) => send('mouseMoved', 30 * (k + 1))),
+    send('mouseReleased', 30 * steps),
   ]);
   await client.detach();
 }
@@ -187,6 +187,28 @@ describe('camera with the mouse, 1280 × 800', () => {
     await afterTwoFrames(app.page);
     await afterTwoFrames(app.page);
     expect((await appState(app.page)).eye).toBe(stopped);
+    await app.page.click('#camera-glide');
+    expect(app.problems).toEqual([]);
+  });
+
+  it('carries the camera at most 45° on after a 240 px flick released moving', async () => {
+    await app.page.click('#camera-glide');
+    const azimuth = (eye: Vec3, target: Vec3) => (Math.atan2(eye[0] - target[0], eye[2] - target[2]) * 180) / Math.PI;
+    const target = await targetOf(app.page);
+    const started = Date.now();
+    await flick(app.page, 8);
+    const flickMs = Date.now() - started;
+    // The turn after the release, summed frame by frame until the glide stops.
+    let [carried, previous, still] = [0, azimuth(await eyeOf(app.page), target), 0];
+    await pollUntil(app.page, 'the glide to stop', async () => {
+      const now = azimuth(await eyeOf(app.page), target);
+      const step = ((now - previous + 540) % 360) - 180;
+      [carried, previous, still] = [carried + step, now, step === 0 ? still + 1 : 0];
+      return still >= 3;
+    });
+    console.log(`a 240 px flick sent in ${flickMs} ms carried the camera ${Math.abs(carried).toFixed(1)}° on`);
+    expect(Math.abs(carried)).toBeGreaterThan(5);
+    expect(Math.abs(carried)).toBeLessThanOrEqual(45);
     await app.page.click('#camera-glide');
     expect(app.problems).toEqual([]);
   });
