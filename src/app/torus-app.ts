@@ -83,6 +83,11 @@ export class TorusApp implements AppEvents {
     return this.scene.maxImageSize;
   }
 
+  /** The picture's width over its height. */
+  get aspect(): number {
+    return this.scene.aspect;
+  }
+
   /** The camera position in use: the state's, or the fitted view for this canvas. */
   currentEye(): Vec3 {
     return resolveEye(this.state, this.scene.aspect);

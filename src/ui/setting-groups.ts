@@ -1,15 +1,21 @@
 // The settings panel's controls, group by group. Size R grows the torus in a fixed view (a refitted
-// view would hide it); the tube slider keeps r/R within what the accuracy suite verifies, and a
-// fitted view refits to it by itself; the filter menu says what each mode does and costs.
+// view would hide it); the tube slider keeps r/R within what the accuracy suite verifies, a fitted
+// view refits to it by itself, and the camera Size R fixed backs off just enough to keep a torus
+// that was in the picture in it (size-camera.ts); the filter menu says what each mode does and
+// costs.
 
 import { DEFAULT_MINOR_RATIO, FILTERS, LIGHT_FRAMES, SHININESS_RANGE, VIEWS, wrapDegrees } from '../scene/state';
 import type { Filter, SceneState } from '../scene/state';
 import type { Common, RangeSetting, SettingGroup, SwitchSetting } from './settings-spec';
+import { backedOffEye, SizeCamera } from './size-camera';
 
 /** r/R the sliders allow: the range the accuracy suite holds to 0 wrong pixels. */
 export const RATIO_RANGE = [0.002, 0.95] as const;
 
 const DEG = '°';
+
+/** The page's one panel: the eye its Size R slider fixed. */
+const sizeCamera = new SizeCamera();
 
 /** Views that show the light: the shaded picture and the shadow mask. */
 const lit = (s: SceneState) => s.view === 'shaded' || s.view === 'shadow';
@@ -79,7 +85,7 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
         write: (v, { state, eye }) => ({
           R: String(v),
           r: String(v * (state.minorRadius / state.majorRadius)),
-          eye: eye.join(','),
+          eye: sizeCamera.fix(eye.join(',')),
         }),
       },
       {
@@ -92,7 +98,13 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
         middle: DEFAULT_MINOR_RATIO,
         digits: 3,
         read: (s) => s.minorRadius / s.majorRadius,
-        write: (v, { state }) => ({ r: String(v * state.majorRadius) }),
+        write: (v, { state, eye, aspect }) => {
+          const { majorRadius: R, minorRadius: r } = state;
+          const tube = { r: String(v * R) };
+          if (!sizeCamera.owns(state.eye)) return tube;
+          const backed = backedOffEye(eye, state.target, state.fov, aspect, R + r, R + v * R);
+          return backed ? { ...tube, eye: sizeCamera.fix(backed.join(',')) } : tube;
+        },
       },
     ],
   },

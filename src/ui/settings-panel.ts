@@ -15,6 +15,8 @@ import { STEPS, sliderPosition, sliderValue } from './slider-scale';
 export interface SettingsApp extends AppEvents {
   getState(): SceneState;
   currentEye(): Vec3;
+  /** The picture's width over its height. */
+  readonly aspect: number;
   set(params: ParamValues): Promise<void>;
 }
 
@@ -64,7 +66,7 @@ function rangeControl(setting: RangeSetting, app: SettingsApp, report: Report): 
   input.addEventListener('input', () => {
     const value = sliderValue(setting, Number(input.value));
     output.textContent = format(setting, value);
-    const context: WriteContext = { state: app.getState(), eye: app.currentEye() };
+    const context: WriteContext = { state: app.getState(), eye: app.currentEye(), aspect: app.aspect };
     app.set(setting.write(value, context)).catch(report);
   });
   row.append(output);

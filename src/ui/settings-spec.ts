@@ -12,6 +12,8 @@ export type ParamValues = Record<string, string>;
 export interface WriteContext {
   readonly state: SceneState;
   readonly eye: Vec3;
+  /** The picture's width over its height. */
+  readonly aspect: number;
 }
 
 export interface Common {

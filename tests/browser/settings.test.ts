@@ -1,10 +1,12 @@
 // The settings panel with the keyboard and the pointer: Size R grows the torus in a fixed view, the
-// tube slider keeps the ratio within what the renderer is verified for, motion sliders set the
+// tube slider keeps the ratio within what the renderer is verified for and, with the camera Size R
+// fixed, keeps the torus in the picture, motion sliders set the
 // speeds, switches and menus set their parameters; prefers-reduced-motion starts paused.
 
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { appState, afterTwoFrames, BrowserSession, type AppPage } from './support/browser-session';
+import { boxOf, torusBox } from './support/layout';
 
 let session: BrowserSession;
 let app: AppPage;
@@ -40,6 +42,27 @@ describe('shape sliders', () => {
     await press(app.page, '#setting-tube-ratio', 'Home');
     s = await appState(app.page);
     expect(Number(s.r) / Number(s.R)).toBeCloseTo(0.002, 9);
+    await app.page.evaluate(() => window.torusApp.set({ R: '1', r: '0.4', eye: '0,2,4' }));
+  });
+
+  it('back the camera Size R fixed off just enough for a thicker tube, the torus kept in the picture', async () => {
+    await app.page.click('#reset-view');
+    await afterTwoFrames(app.page);
+    await press(app.page, '#setting-major-radius', 'ArrowRight');
+    await press(app.page, '#setting-major-radius', 'ArrowLeft');
+    const fixed = (await appState(app.page)).eye;
+    await press(app.page, '#setting-tube-ratio', 'End');
+    const thick = await appState(app.page);
+    expect(Number(thick.r) / Number(thick.R)).toBeCloseTo(0.95, 9);
+    expect(thick.eye).not.toBe(fixed);
+    const [torus, canvas] = [await torusBox(app.page), await boxOf(app.page, '#view')];
+    expect(torus.x).toBeGreaterThan(canvas.x);
+    expect(torus.y).toBeGreaterThan(canvas.y);
+    expect(torus.x + torus.width).toBeLessThan(canvas.x + canvas.width);
+    expect(torus.y + torus.height).toBeLessThan(canvas.y + canvas.height);
+    // Size R still shows its effect: the camera stays where it is.
+    await press(app.page, '#setting-major-radius', 'ArrowRight', 5);
+    expect((await appState(app.page)).eye).toBe(thick.eye);
     await app.page.evaluate(() => window.torusApp.set({ R: '1', r: '0.4', eye: '0,2,4' }));
   });
 });
