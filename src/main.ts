@@ -25,7 +25,7 @@ import { Readout } from './ui/readout';
 import { buildSettingsPanel } from './ui/settings-panel';
 import { bindShortcuts, listShortcuts } from './ui/shortcuts';
 import { StateNotices, type WarningSource } from './ui/state-notices';
-import { bindCopyLink, bindUrlSync } from './ui/url-sync';
+import { addressWithoutIgnored, bindCopyLink, bindUrlSync } from './ui/url-sync';
 import { bindVideoControls } from './ui/video-controls';
 
 function element<T extends Element>(selector: string): T {
@@ -55,6 +55,7 @@ let source: WarningSource = 'link';
 for (const warning of parsed.warnings) stateNotices.warn(warning, source);
 // The inspector's point (page state, not scene state): opened once the first frame is drawn.
 let inspectAt: Fraction | null = null;
+const ignored = [...parsed.warnings];
 const askedPoint = new URLSearchParams(window.location.search).get(INSPECT_PARAM);
 if (askedPoint !== null) {
   const point = parseFraction(askedPoint);
@@ -63,7 +64,12 @@ if (askedPoint !== null) {
     const warning = paramWarning(INSPECT_PARAM, askedPoint, `${point.reason}; the inspector stays closed`, null);
     console.warn(warning.message);
     stateNotices.warn(warning, 'link');
+    ignored.push(warning);
   }
+}
+// The address shows only what is used, so that a reload is clean.
+if (ignored.length > 0) {
+  history.replaceState(history.state, '', addressWithoutIgnored(window.location.href, ignored, parsed.state, defaults));
 }
 app.on('warning', ({ warning }) => stateNotices.warn(warning, source));
 

@@ -169,6 +169,8 @@ export interface ParamWarning {
   readonly using: string | null;
   /** The whole story in one line, for the console. */
   readonly message: string;
+  /** A later occurrence of a name given before (the first one counts). */
+  readonly repeat?: true;
 }
 
 export interface ApplyResult {
@@ -238,7 +240,7 @@ export function applyParams(base: SceneState, input: Iterable<readonly [string, 
 /** A second value of `name` in one query: the first one counts. */
 function repeatWarning(name: ParamName, value: string | null, first: string | null): ParamWarning {
   const firstShown = first !== null && /^[\w .,+-]{1,40}$/.test(first) ? ` (${first})` : '';
-  return paramWarning(name, value, `repeats ${name}; the first one${firstShown} counts`, null);
+  return { ...paramWarning(name, value, `repeats ${name}; the first one${firstShown} counts`, null), repeat: true };
 }
 
 function enforceInvariants(state: SceneState, base: SceneState, warnings: ParamWarning[]): SceneState {

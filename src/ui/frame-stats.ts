@@ -2,8 +2,9 @@
 // interval between them and its inverse, the rate (one clock, performance.now(), for both), and
 // the mean GPU time of those same frames (from timestamp queries; on a device without them, the
 // wall time from submit to done, marked "(wall)"), marked "behind" when it exceeds the interval;
-// then the readings others add (the render scale). Without a moving picture it says "paused" or
-// "idle" beside the last frame's GPU time, never nothing. The page's legend explains each word.
+// then the readings others add (the render scale). Without a moving picture it says "paused",
+// "starting" (playing, before its second frame) or "idle" beside the last frame's GPU time, never
+// nothing. The page's legend explains each word.
 
 import type { Readings, Readout } from './readout';
 
@@ -54,7 +55,8 @@ export function frameReadings(
   const first = recent[0];
   if (!last || !first || now - last.at >= IDLE_MS || recent.length < 2) {
     const still = gpuTime(last ? [last] : [], timed);
-    return { word: playing ? 'idle' : 'paused', readings: still ? { GPU: still.text } : {} };
+    const word = !playing ? 'paused' : !last || now - last.at < IDLE_MS ? 'starting' : 'idle';
+    return { word, readings: still ? { GPU: still.text } : {} };
   }
   const interval = (last.at - first.at) / (recent.length - 1);
   const gpu = gpuTime(recent.slice(1), timed);

@@ -1,11 +1,11 @@
 // Every setting lives in the URL: the address is replaced (never pushed, so the history does not
-// fill up) at once when the page opens, so that values it ignored are gone from it and a reload is
-// clean, then a moment after each change; "Copy link" copies this moment's picture. Its
+// fill up) as the page opens, without the values it ignored, so that a reload is clean, then a
+// moment after each change; "Copy link" copies this moment's picture. Its
 // notice lasts until the picture changes (the link no longer shows it) or a few seconds pass.
 // Page parameters beside the scene's (LinkExtras) ride along in both.
 
 import type { AppEvents } from '../app/app-events';
-import { formatQuery } from '../scene/params';
+import { formatQuery, PARAM_NAMES, parseQuery, type ParamWarning } from '../scene/params';
 import { BUILT_IN_PATTERNS, type SceneState } from '../scene/state';
 import type { NoticeAction, Notices } from './notices';
 
@@ -31,6 +31,7 @@ export interface PagePlace {
 }
 
 const DELAY_MS = 200;
+const isSceneParam = (name: string): boolean => (PARAM_NAMES as readonly string[]).includes(name);
 const BUILT_IN: readonly string[] = BUILT_IN_PATTERNS;
 
 /**
@@ -42,6 +43,35 @@ export function stateLink(page: PagePlace, state: SceneState, extras: Readonly<R
   for (const [name, value] of Object.entries(extras)) params.set(name, value);
   const query = params.toString();
   return `${page.origin}${page.pathname}${query ? `?${query}` : ''}`;
+}
+
+/**
+ * The address `href` without the values the page ignored (`warnings`): later repeats of a name,
+ * and every value of a name that could not be used, so that what the address shows is what is
+ * used. Where that would not open `state` again from `defaults` (a fallback that touched another
+ * parameter), the state's own link instead.
+ */
+export function addressWithoutIgnored(
+  href: string,
+  warnings: readonly ParamWarning[],
+  state: SceneState,
+  defaults: SceneState,
+): string {
+  const url = new URL(href);
+  const dropped = new Set(warnings.filter((w) => !w.repeat).map((w) => w.name));
+  const seen = new Set<string>();
+  const kept = new URLSearchParams();
+  for (const [name, value] of url.searchParams) {
+    if (dropped.has(name) || seen.has(name)) continue;
+    seen.add(name);
+    kept.append(name, value);
+  }
+  const reopened = parseQuery(kept.toString(), defaults);
+  if (reopened.warnings.length > 0 || formatQuery(reopened.state) !== formatQuery(state)) {
+    return stateLink(url, state, Object.fromEntries([...kept].filter(([name]) => !isSceneParam(name))));
+  }
+  const query = kept.toString();
+  return `${url.origin}${url.pathname}${query ? `?${query}` : ''}${url.hash}`;
 }
 
 /** The pattern is one of the user's own images, which a link cannot carry. */
@@ -60,6 +90,7 @@ function onLinkChange(app: LinkedApp, extras: LinkExtras, listener: () => void):
   extras.onChange(listener);
 }
 
+/** Replaces the address after each change with the link of the picture. */
 export function bindUrlSync(app: LinkedApp, extras: LinkExtras = NO_EXTRAS): void {
   let timer: ReturnType<typeof setTimeout> | null = null;
   const replace = () => {
@@ -73,7 +104,6 @@ export function bindUrlSync(app: LinkedApp, extras: LinkExtras = NO_EXTRAS): voi
       replace();
     }, DELAY_MS);
   });
-  replace();
 }
 
 /** What the notice of a copied link says it carries. */

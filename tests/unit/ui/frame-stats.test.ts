@@ -1,8 +1,8 @@
 // The frame-time readings agree with themselves: the rate is the inverse of the mean interval of
 // the same frames, the GPU time is of the frames that end those intervals (timestamp queries
 // wherever the device has given any, wall time, said so, only where it never has) and is marked
-// "behind" when it exceeds the interval, and without a moving picture the readout says "paused" or
-// "idle" beside the last frame's GPU time, never nothing.
+// "behind" when it exceeds the interval, and without a moving picture the readout says "paused",
+// "starting" or "idle" beside the last frame's GPU time, never nothing.
 
 import { describe, expect, it } from 'vitest';
 import { frameReadings } from '../../../src/ui/frame-stats';
@@ -42,11 +42,12 @@ describe('frame readings', () => {
     expect(frameReadings(frames([0, 100, 200], 30, false), 250, true).readings.GPU).toBe('30.0 ms (wall)');
   });
 
-  it('say paused or idle, with the last frame, once nothing moves, and never nothing', () => {
+  it('say paused, starting or idle, with the last frame, when nothing moves, and never nothing', () => {
     expect(frameReadings(frames([0, 100], 10), 1200, true)).toEqual({ word: 'idle', readings: { GPU: '10.0 ms' } });
     expect(frameReadings(frames([0, 100], 10), 1200, false)).toEqual({ word: 'paused', readings: { GPU: '10.0 ms' } });
     expect(frameReadings(frames([0], 10), 50, false)).toEqual({ word: 'paused', readings: { GPU: '10.0 ms' } });
     expect(frameReadings([], 50, false)).toEqual({ word: 'paused', readings: {} });
-    expect(frameReadings([], 50, true)).toEqual({ word: 'idle', readings: {} });
+    expect(frameReadings(frames([0], 10), 50, true)).toEqual({ word: 'starting', readings: { GPU: '10.0 ms' } });
+    expect(frameReadings([], 50, true)).toEqual({ word: 'starting', readings: {} });
   });
 });

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { parseQuery } from '../../../src/scene/params';
 import { DEFAULT_STATE } from '../../../src/scene/state';
-import { showsOwnImage, stateLink } from '../../../src/ui/url-sync';
+import { addressWithoutIgnored, showsOwnImage, stateLink } from '../../../src/ui/url-sync';
 
 const page = { origin: 'https://example.org', pathname: '/torus-tracer/' };
 
@@ -43,5 +43,31 @@ describe('showsOwnImage', () => {
   it('is true only for a pattern that is not built in', () => {
     expect(showsOwnImage(DEFAULT_STATE)).toBe(false);
     expect(showsOwnImage({ ...DEFAULT_STATE, pattern: 'image-1' })).toBe(true);
+  });
+});
+
+describe('addressWithoutIgnored', () => {
+  const at = (query: string) => `https://example.org/torus-tracer/?${query}`;
+  const cleaned = (query: string, defaults = DEFAULT_STATE) => {
+    const { state, warnings } = parseQuery(query, defaults);
+    return addressWithoutIgnored(at(query), warnings, state, defaults);
+  };
+
+  it('drops the values the page ignored and later repeats, keeping the rest as asked', () => {
+    expect(cleaned('eye=NaN,0,0&target=1,2&fov=30&FOO=1&pattern=waves&pattern=geometric&inspect=0.5,0.5')).toBe(
+      at('fov=30&pattern=waves&inspect=0.5%2C0.5'),
+    );
+    expect(cleaned('shininess=0')).toBe('https://example.org/torus-tracer/');
+  });
+
+  it("keeps what the page's own defaults need, such as stats=1 where the readout starts off", () => {
+    const automated = { ...DEFAULT_STATE, stats: false };
+    expect(cleaned('stats=1&fov=wide', automated)).toBe(at('stats=1'));
+  });
+
+  it("gives the state's link where a fallback touched another parameter", () => {
+    const query = 'eye=1,2,3&target=1,2,3&fov=30';
+    const { state } = parseQuery(query);
+    expect(cleaned(query)).toBe(stateLink(new URL(at(query)), state));
   });
 });
