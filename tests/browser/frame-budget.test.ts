@@ -187,7 +187,8 @@ describe('frame-time display', () => {
       [],
     );
     const terms = await app.page.$$eval('.frame-legend dt', (list) => list.map((t) => t.textContent));
-    for (const word of ['frame', 'rate', 'GPU', 'behind', 'scale', 'paused', 'starting', 'idle']) expect(terms).toContain(word);
+    for (const word of ['frame', 'rate', 'GPU', 'behind', 'scale', 'paused', 'starting', 'idle'])
+      expect(terms).toContain(word);
     expect(await app.page.$eval('.frame-legend summary', (s) => s.textContent)).toMatch(/What the figures mean/);
     await screenshotPage(app.page, 'readout-legend');
     expect(app.problems).toEqual([]);
