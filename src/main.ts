@@ -25,7 +25,7 @@ import { Readout } from './ui/readout';
 import { buildSettingsPanel } from './ui/settings-panel';
 import { bindShortcuts, listShortcuts } from './ui/shortcuts';
 import { StateNotices, type WarningSource } from './ui/state-notices';
-import { bindCopyLink, bindUrlSync } from './ui/url-sync';
+import { addressWithoutIgnored, bindCopyLink, bindUrlSync } from './ui/url-sync';
 import { bindVideoControls } from './ui/video-controls';
 
 function element<T extends Element>(selector: string): T {
@@ -38,7 +38,7 @@ const canvas = element<HTMLCanvasElement>('#view');
 bindStageClearance(element<HTMLElement>('#stage'), element<HTMLElement>('.viewport'), canvas);
 const loading = element<HTMLElement>('#loading');
 const fatalPanel = element<HTMLElement>('#fatal');
-const notices = new Notices(element<HTMLElement>('#notices'));
+const notices = new Notices(element<HTMLElement>('#notices'), element<HTMLButtonElement>('#dismiss-notices'));
 const report = (error: unknown): void => void notices.show(error instanceof Error ? error.message : String(error));
 
 // Reduced motion starts paused; under automation (tests, benchmarks) the frame-time display
@@ -55,6 +55,7 @@ let source: WarningSource = 'link';
 for (const warning of parsed.warnings) stateNotices.warn(warning, source);
 // The inspector's point (page state, not scene state): opened once the first frame is drawn.
 let inspectAt: Fraction | null = null;
+const ignored = [...parsed.warnings];
 const askedPoint = new URLSearchParams(window.location.search).get(INSPECT_PARAM);
 if (askedPoint !== null) {
   const point = parseFraction(askedPoint);
@@ -63,7 +64,12 @@ if (askedPoint !== null) {
     const warning = paramWarning(INSPECT_PARAM, askedPoint, `${point.reason}; the inspector stays closed`, null);
     console.warn(warning.message);
     stateNotices.warn(warning, 'link');
+    ignored.push(warning);
   }
+}
+// The address shows only what is used, so that a reload is clean.
+if (ignored.length > 0) {
+  history.replaceState(history.state, '', addressWithoutIgnored(window.location.href, ignored, parsed.state, defaults));
 }
 app.on('warning', ({ warning }) => stateNotices.warn(warning, source));
 
@@ -91,13 +97,15 @@ app.on('fatal', ({ message }) => {
   showFatalError(fatalPanel, canvas, message);
 });
 
-const frameStats = new FrameStats(new Readout(element<HTMLElement>('#frame-stats')));
+const frameStats = new FrameStats(
+  new Readout(element<HTMLElement>('#frame-readings'), element<HTMLElement>('#frame-stats')),
+);
 app.on('frame', ({ milliseconds, gpu, scale }) => {
   frameStats.note({ scale: `${Math.round(scale * 100)} %` });
   frameStats.record(milliseconds, gpu);
 });
-frameStats.show(parsed.state.stats);
-app.on('state', ({ state }) => frameStats.show(state.stats));
+frameStats.show(parsed.state.stats, parsed.state.animate);
+app.on('state', ({ state }) => frameStats.show(state.stats, state.animate));
 
 bindControls(
   app,
@@ -140,7 +148,10 @@ const inspector = new InspectMode(
   report,
 );
 element<HTMLButtonElement>('#close-inspector').addEventListener('click', () => void inspector.leave().catch(report));
-void ready.then(() => (inspectAt ? inspector.enter(inspectAt) : undefined)).catch(() => undefined);
+void ready
+  .then(() => (inspectAt ? inspector.enter(inspectAt) : undefined))
+  .finally(() => (inspectAt = null))
+  .catch(() => undefined);
 
 const mover = new CameraMover(canvas, app, report);
 bindGlideSwitch(element<HTMLInputElement>('#camera-glide'), element<HTMLElement>('#camera-glide-note'), mover);
@@ -148,17 +159,18 @@ bindOrbitControls(canvas, mover, app, report, {
   active: () => inspector.active,
   tap: (x, y) => inspector.tapAt(x, y),
 });
-const shortcuts = pageShortcuts(app, mover, inspector);
+const shortcuts = pageShortcuts(app, mover, inspector, notices);
 bindShortcuts(shortcuts, canvas, new FocusOrigin(document), report);
 listShortcuts(element<HTMLElement>('#keys'), shortcuts);
 
 const imageFile = element<HTMLInputElement>('#image-file');
 element<HTMLButtonElement>('#add-image').addEventListener('click', () => imageFile.click());
-bindImageInput(imageFile, document.body, app, report);
+bindImageInput(imageFile, document.body, app, notices);
 
-// Links carry the scene and, while the inspector shows a point, that point.
+// Links carry the scene and, while the inspector shows a point (or until it opens the one the
+// link asked for), that point.
 const inspectorLink = {
-  params: () => fractionParams(inspector.fraction),
+  params: () => fractionParams(inspector.fraction ?? inspectAt),
   onChange: (listener: () => void) => inspector.subscribe(listener),
 };
 bindUrlSync(app, inspectorLink);
@@ -182,6 +194,7 @@ bindExport(
 bindVideoControls(
   {
     size: element<HTMLInputElement>('#video-size'),
+    sizeProblem: element<HTMLElement>('#video-size-problem'),
     fps: element<HTMLSelectElement>('#video-fps'),
     quality: element<HTMLSelectElement>('#video-quality'),
     format: element<HTMLSelectElement>('#video-format'),

@@ -174,6 +174,8 @@ export interface ParamWarning {
   readonly using: string | null;
   /** The whole story in one line, for the console. */
   readonly message: string;
+  /** A later occurrence of a name given before (the first one counts). */
+  readonly repeat?: true;
 }
 
 export interface ApplyResult {
@@ -214,10 +216,14 @@ export function paramWarning(name: string, value: string | null, reason: string,
 export function applyParams(base: SceneState, input: Iterable<readonly [string, unknown]>): ApplyResult {
   const warnings: ParamWarning[] = [];
   const next: Record<string, unknown> = { ...base };
-  const seen = new Set<string>();
+  const seen = new Map<string, unknown>();
   for (const [name, raw] of input) {
-    if (seen.has(name)) continue;
-    seen.add(name);
+    if (seen.has(name)) {
+      // A repeated scene parameter is named, so that the value the user meant is not lost silently.
+      if (isParamName(name)) warnings.push(repeatWarning(name, inputText(raw), inputText(seen.get(name))));
+      continue;
+    }
+    seen.set(name, raw);
     if (PAGE_PARAM_NAMES.includes(name)) continue;
     if (!isParamName(name)) {
       warnings.push(paramWarning(name, null, 'is no parameter of this page (names are case-sensitive)', null));
@@ -234,6 +240,12 @@ export function applyParams(base: SceneState, input: Iterable<readonly [string, 
   }
   const state = next as unknown as SceneState;
   return { state: enforceInvariants(state, base, warnings), warnings };
+}
+
+/** A second value of `name` in one query: the first one counts. */
+function repeatWarning(name: ParamName, value: string | null, first: string | null): ParamWarning {
+  const firstShown = first !== null && /^[\w .,+-]{1,40}$/.test(first) ? ` (${first})` : '';
+  return { ...paramWarning(name, value, `repeats ${name}; the first one${firstShown} counts`, null), repeat: true };
 }
 
 function enforceInvariants(state: SceneState, base: SceneState, warnings: ParamWarning[]): SceneState {

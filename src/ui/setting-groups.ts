@@ -1,7 +1,9 @@
 // The settings panel's controls, group by group. Size R grows the torus in a fixed view (a refitted
-// view would hide it); the tube slider covers the whole family the accuracy suite verifies (ring,
-// horn and spindle tori), marks the horn torus and is finest next to it, and a fitted view refits
-// to it by itself; the cut opens the tube; the filter menu says what each mode does and costs.
+// view would hide it), and the camera Size R fixed backs off just enough to keep a torus that was
+// in the picture in it (size-camera.ts); the tube slider covers the whole family the accuracy suite
+// verifies (ring, horn and spindle tori), marks the horn torus and is finest next to it, and a
+// fitted view refits to it by itself; the cut opens the tube; the filter menu says what each mode
+// does and costs.
 
 import {
   DEFAULT_MINOR_RATIO,
@@ -16,6 +18,7 @@ import {
 } from '../scene/state';
 import type { Filter, SceneState } from '../scene/state';
 import type { Common, RangeSetting, SettingGroup, SwitchSetting } from './settings-spec';
+import { backedOffEye, SizeCamera } from './size-camera';
 
 /** r/R the sliders allow: the whole family, the range the accuracy suite holds to 0 wrong pixels. */
 export const RATIO_RANGE = [MIN_MINOR_RATIO, MAX_MINOR_RATIO] as const;
@@ -30,6 +33,9 @@ export function formatRatio(ratio: number): string {
 }
 
 const DEG = '°';
+
+/** The page's one panel: the eye its Size R slider fixed. */
+const sizeCamera = new SizeCamera();
 
 /** Views that show the light: the shaded picture and the shadow mask. */
 const lit = (s: SceneState) => s.view === 'shaded' || s.view === 'shadow';
@@ -99,7 +105,7 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
         write: (v, { state, eye }) => ({
           R: String(v),
           r: String(v * (state.minorRadius / state.majorRadius)),
-          eye: eye.join(','),
+          eye: sizeCamera.fix(eye.join(',')),
         }),
       },
       {
@@ -114,7 +120,13 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
         digits: 3,
         format: formatRatio,
         read: (s) => s.minorRadius / s.majorRadius,
-        write: (v, { state }) => ({ r: String(v * state.majorRadius) }),
+        write: (v, { state, eye, aspect }) => {
+          const { majorRadius: R, minorRadius: r } = state;
+          const tube = { r: String(v * R) };
+          if (!sizeCamera.owns(state.eye)) return tube;
+          const backed = backedOffEye(eye, state.target, state.fov, aspect, R + r, R + v * R);
+          return backed ? { ...tube, eye: sizeCamera.fix(backed.join(',')) } : tube;
+        },
       },
       toggle('cut', 'Cut open', 'cut'),
     ],
