@@ -25,10 +25,8 @@ export interface PictureFormats {
 }
 
 export class TorusPipelines {
-  private readonly pending = new Map<string, Promise<VariantPipelines>>();
-  private readonly built = new Map<string, VariantPipelines>();
-  private readonly reshadePending = new Map<string, Promise<GPURenderPipeline>>();
-  private readonly reshadeBuilt = new Map<string, GPURenderPipeline>();
+  private readonly sets = new BuiltOnce<VariantPipelines>();
+  private readonly reshades = new BuiltOnce<GPURenderPipeline>();
 
   constructor(
     private readonly device: GPUDevice,
@@ -39,50 +37,32 @@ export class TorusPipelines {
   ) {}
 
   get(variant: ShaderVariant): VariantPipelines | undefined {
-    return this.built.get(variantKey(variant));
+    return this.sets.get(variantKey(variant));
   }
 
   prepare(variant: ShaderVariant): Promise<VariantPipelines> {
     const key = variantKey(variant);
-    let pending = this.pending.get(key);
-    if (!pending) {
-      pending = this.build(variant, key).then((pipelines) => {
-        this.built.set(key, pipelines);
-        return pipelines;
-      });
-      pending.catch(() => this.pending.delete(key));
-      this.pending.set(key, pending);
-    }
-    return pending;
+    return this.sets.prepare(key, () => this.build(variant, key));
   }
 
   /** The reshade pipeline of `variant`, once built. */
   reshade(variant: ShaderVariant): GPURenderPipeline | undefined {
-    return this.reshadeBuilt.get(variantKey(variant));
+    return this.reshades.get(variantKey(variant));
   }
 
   prepareReshade(variant: ShaderVariant): Promise<GPURenderPipeline> {
     const key = variantKey(variant);
-    let pending = this.reshadePending.get(key);
-    if (!pending) {
+    return this.reshades.prepare(key, () => {
       const format = this.format(variant);
       const constants = pipelineConstants(this.shader, overrideConstants(variant));
-      pending = this.device
-        .createRenderPipelineAsync({
-          label: `TorusPipelines.reshade(${key})`,
-          layout: this.layouts.reshade,
-          vertex: { module: this.module, entryPoint: 'fullscreenVertex', constants },
-          fragment: { module: this.module, entryPoint: 'reshadeMain', targets: [{ format }], constants },
-          primitive: { topology: 'triangle-list' },
-        })
-        .then((pipeline) => {
-          this.reshadeBuilt.set(key, pipeline);
-          return pipeline;
-        });
-      pending.catch(() => this.reshadePending.delete(key));
-      this.reshadePending.set(key, pending);
-    }
-    return pending;
+      return this.device.createRenderPipelineAsync({
+        label: `TorusPipelines.reshade(${key})`,
+        layout: this.layouts.reshade,
+        vertex: { module: this.module, entryPoint: 'fullscreenVertex', constants },
+        fragment: { module: this.module, entryPoint: 'reshadeMain', targets: [{ format }], constants },
+        primitive: { topology: 'triangle-list' },
+      });
+    });
   }
 
   private format(variant: ShaderVariant): GPUTextureFormat {
@@ -114,5 +94,28 @@ export class TorusPipelines {
       ? pipeline('supersample', this.layouts.supersample, 'edgeBlockVertex', 'supersampleMain', [{ format }])
       : Promise.resolve(null);
     return { primary: await primary, refine: await refine, supersample: await supersample, format };
+  }
+}
+
+/** Objects built once per key: the first ask starts the build, a failed one may be asked again. */
+class BuiltOnce<T> {
+  private readonly pending = new Map<string, Promise<T>>();
+  private readonly built = new Map<string, T>();
+
+  get(key: string): T | undefined {
+    return this.built.get(key);
+  }
+
+  prepare(key: string, build: () => Promise<T>): Promise<T> {
+    let pending = this.pending.get(key);
+    if (!pending) {
+      pending = build().then((value) => {
+        this.built.set(key, value);
+        return value;
+      });
+      pending.catch(() => this.pending.delete(key));
+      this.pending.set(key, pending);
+    }
+    return pending;
   }
 }
