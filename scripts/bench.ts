@@ -19,7 +19,14 @@ import { MOVING_CASES, measureMoving, type MovingResult } from './bench/moving-p
 const quick = process.argv.includes('--quick');
 const ROUNDS = quick ? 5 : 15;
 const WARM_UP = 2;
-const SIZES = quick ? [512] : [512, 1024];
+/** Canvas sizes of the frame table: squares, and the desktop's picture (a 1280×800 window beside the panel). */
+const SIZES: readonly (readonly [number, number])[] = quick
+  ? [[512, 512]]
+  : [
+      [512, 512],
+      [944, 750],
+      [1024, 1024],
+    ];
 const SOLVER_RAYS: readonly [number, number] = quick ? [1024, 1024] : [2048, 2048];
 const ANIMATION_SECONDS = quick ? 3 : 5;
 /** Fresh browsers for the start's figures: the quick run (CI's) shows that it works, the full one measures. */
@@ -40,7 +47,7 @@ const median = (values: number[]): number => {
 };
 
 interface FrameRow {
-  size: number;
+  size: string;
   scene: string;
   peerMs: number;
   seedMs: number;
@@ -50,8 +57,13 @@ interface FrameRow {
 }
 
 /** Peer, the seed's features, the defaults and the defaults without AA or shadows, interleaved. */
-async function measureFrames(session: AppBrowser, size: number, scene: (typeof SCENES)[number]): Promise<FrameRow> {
-  const app = await session.open(`size=${size}x${size}&animate=0&stats=0${scene.query ? `&${scene.query}` : ''}`);
+async function measureFrames(
+  session: AppBrowser,
+  [width, height]: readonly [number, number],
+  scene: (typeof SCENES)[number],
+): Promise<FrameRow> {
+  const size = width === height ? `${width}²` : `${width}×${height}`;
+  const app = await session.open(`size=${width}x${height}&animate=0&stats=0${scene.query ? `&${scene.query}` : ''}`);
   const settings = [SEED_FEATURES, DEFAULTS, { ...DEFAULTS, aa: '0' }, { ...DEFAULTS, shadows: '0' }];
   const times = await app.page.evaluate(
     async (rounds, warmUp, variants) => {
@@ -195,7 +207,7 @@ try {
   console.log('|---|---|---:|---:|---:|---:|---:|---:|---:|');
   for (const r of frames) {
     console.log(
-      `| ${r.size}² | ${r.scene} | ${r.peerMs.toFixed(2)} | ${r.seedMs.toFixed(2)} | ${ratio(r.seedMs, r.peerMs)} | ${r.defaultsMs.toFixed(2)} | ${ratio(r.defaultsMs, r.peerMs)} | ${share(r.noAaMs, r.defaultsMs)} | ${share(r.noShadowsMs, r.defaultsMs)} |`,
+      `| ${r.size} | ${r.scene} | ${r.peerMs.toFixed(2)} | ${r.seedMs.toFixed(2)} | ${ratio(r.seedMs, r.peerMs)} | ${r.defaultsMs.toFixed(2)} | ${ratio(r.defaultsMs, r.peerMs)} | ${share(r.noAaMs, r.defaultsMs)} | ${share(r.noShadowsMs, r.defaultsMs)} |`,
     );
   }
   console.log('(seed features: aa=0&shadows=0&specular=0; AA and shadows share: 1 - frame without it ÷ default frame)');
