@@ -14,20 +14,15 @@ import {
   sphereTrace,
 } from '../../oracles/reference-tracer';
 import { marchTorus } from '../../oracles/torus-march';
-import { primaryRay, type TraceRay } from '../../oracles/torus-quartic';
+import type { TraceRay } from '../../oracles/torus-quartic';
 import { searchTorus } from '../../oracles/torus-search';
 import { hitPoint, torusNormal } from '../../oracles/torus-surface';
 import { add, angleDegrees, scale, sub, type Vec3 } from '../../../src/math/vec3';
-import { cameraBasis, primaryRayDir, traceFrame } from '../../../src/scene/camera';
+import { cameraBasis } from '../../../src/scene/camera';
 import { cutNormal } from '../../../src/scene/cut-plane';
 import { logUniform, seededRandom, uniform, unitVector, type Random } from '../../support/random';
+import { VIEWPORT, referenceDir, twinRay } from './pixel-camera';
 
-const IDENTITY = [
-  [1, 0, 0],
-  [0, 1, 0],
-  [0, 0, 1],
-] as const;
-const VIEWPORT: [number, number] = [64, 48];
 /** r/R of the family beyond the ring tori the other twin tests cover, and its edges. */
 const RATIOS = [0.9999, 1, 1.0001, 1.5, 3];
 
@@ -65,21 +60,9 @@ function randomRay(random: Random, k: number, cut: boolean): FamilyRay {
   const pixel: [number, number] = [Math.floor(random() * VIEWPORT[0]), Math.floor(random() * VIEWPORT[1])];
   const basis = cameraBasis(eye, target);
   const keep = cut ? cutNormal(eye, basis.up) : null;
-  const frame = traceFrame(basis, eye, IDENTITY, 1, fov, VIEWPORT[0] / VIEWPORT[1]);
-  const twin = (A: Arithmetic) => {
-    const f = (v: Vec3): Vec3 => v.map(A.round) as unknown as Vec3;
-    return primaryRay(
-      [pixel[0] + 0.5, pixel[1] + 0.5],
-      VIEWPORT,
-      [A.round(frame.tanHalfFovX), A.round(frame.tanHalfFovY)],
-      f(frame.right),
-      f(frame.up),
-      f(frame.forward),
-      f(frame.centreInCamera),
-      A,
-    );
-  };
-  const dir = primaryRayDir(basis, pixel[0], pixel[1], VIEWPORT[0], VIEWPORT[1], fov);
+  const camera = { eye, target, fov, pixel };
+  const twin = (A: Arithmetic) => twinRay(camera, A);
+  const dir = referenceDir(camera);
   return { label: `case ${k}: ${JSON.stringify({ rho, eye, target, fov, pixel, cut })}`, rho, eye, dir, keep, twin };
 }
 

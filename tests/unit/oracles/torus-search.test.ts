@@ -8,18 +8,12 @@ import { describe, expect, it } from 'vitest';
 import { FLOAT32, FLOAT64, type Arithmetic } from '../../oracles/arithmetic';
 import { referenceNormal, sphereTrace, AMBIGUITY_RADIUS_CHANGE } from '../../oracles/reference-tracer';
 import { marchTorus } from '../../oracles/torus-march';
-import { primaryRay, rayFromPoint, type TorusHit, type TraceRay } from '../../oracles/torus-quartic';
+import { rayFromPoint, type TorusHit, type TraceRay } from '../../oracles/torus-quartic';
 import { searchTorus } from '../../oracles/torus-search';
 import { hitPoint, torusNormal } from '../../oracles/torus-surface';
 import { angleDegrees, normalize, sub, type Vec3 } from '../../../src/math/vec3';
-import { cameraBasis, primaryRayDir, traceFrame } from '../../../src/scene/camera';
 import { logUniform, seededRandom, uniform, unitVector, type Random } from '../../support/random';
-
-const IDENTITY = [
-  [1, 0, 0],
-  [0, 1, 0],
-  [0, 0, 1],
-] as const;
+import { VIEWPORT, referenceDir, twinRay } from './pixel-camera';
 
 interface Case {
   readonly eye: Vec3;
@@ -28,8 +22,6 @@ interface Case {
   readonly rho: number;
   readonly pixel: [number, number];
 }
-
-const VIEWPORT: [number, number] = [64, 48];
 
 /**
  * A point where the bounds touch the torus (the top or bottom circle of the tube, where the slab
@@ -75,22 +67,6 @@ const marchThenSearch: Solve = (ray, rho, A) => {
 };
 
 /** The twin's ray, built from float32-rounded uniforms as the shader would see them. */
-function twinRay(c: Case, A: Arithmetic): TraceRay {
-  const basis = cameraBasis(c.eye, c.target);
-  const frame = traceFrame(basis, c.eye, IDENTITY, 1, c.fov, VIEWPORT[0] / VIEWPORT[1]);
-  const f = (v: Vec3): Vec3 => v.map(A.round) as unknown as Vec3;
-  return primaryRay(
-    [c.pixel[0] + 0.5, c.pixel[1] + 0.5],
-    VIEWPORT,
-    [A.round(frame.tanHalfFovX), A.round(frame.tanHalfFovY)],
-    f(frame.right),
-    f(frame.up),
-    f(frame.forward),
-    f(frame.centreInCamera),
-    A,
-  );
-}
-
 function traceTwin(c: Case, A: Arithmetic, solve: Solve) {
   const ray = twinRay(c, A);
   const hit = solve(ray, A.round(c.rho), A);
@@ -103,7 +79,7 @@ function traceTwin(c: Case, A: Arithmetic, solve: Solve) {
 }
 
 function traceReference(c: Case) {
-  const dir = primaryRayDir(cameraBasis(c.eye, c.target), c.pixel[0], c.pixel[1], VIEWPORT[0], VIEWPORT[1], c.fov);
+  const dir = referenceDir(c);
   const at = (rho: number) => sphereTrace(c.eye, dir, rho).t;
   const t = at(c.rho);
   const variants = [at(c.rho * (1 - AMBIGUITY_RADIUS_CHANGE)), at(c.rho * (1 + AMBIGUITY_RADIUS_CHANGE))];
