@@ -52,9 +52,10 @@ export class GpuScene {
       drawLoopFrame: async (quality, moving) => {
         const copy = this.loopCopy;
         this.loopCopy = null;
-        const drawn = foldPose(this.state, this.source.seconds());
+        // The state this frame is drawn for, read before it starts; only a copy needs it.
+        const drawn = copy ? foldPose(this.state, this.source.seconds()) : null;
         const frame = await this.render({ readPixels: copy !== null, asked: false, quality, moving });
-        if (copy && frame.pixels) copy({ pixels: frame.pixels, state: drawn });
+        if (copy && drawn && frame.pixels) copy({ pixels: frame.pixels, state: drawn });
         this.lastLoopQuality = frame.quality;
         const { milliseconds, gpu } = frame;
         this.events.emit({ kind: 'frame', milliseconds, gpu, scale: frame.quality.scale });

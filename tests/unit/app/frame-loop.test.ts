@@ -51,6 +51,13 @@ function harness(options: { animating?: boolean; reducible?: boolean } = {}) {
       for (const callback of callbacks.splice(0)) callback();
       await settle();
     },
+    /** `count` animation frames `ms` apart, each finishing the frame in flight. */
+    async play(count: number, ms = 16) {
+      for (let k = 0; k < count; k++) {
+        await this.tick(ms);
+        await this.finish();
+      }
+    },
     /** Finishes the frame in flight. */
     async finish() {
       pending.shift()?.();
@@ -104,10 +111,7 @@ describe('FrameLoop', () => {
     expect(moving.some((q) => q.scale < 1 || !q.antialias)).toBe(true);
     const before = h.drawn.length;
     // The changes stop: after a short wait, one frame at full quality, then nothing.
-    for (let k = 0; k < 20; k++) {
-      await h.tick();
-      await h.finish();
-    }
+    await h.play(20);
     expect(h.drawn.slice(before)).toEqual([FULL_QUALITY]);
     expect(h.scheduled).toBe(0);
   });
@@ -116,10 +120,7 @@ describe('FrameLoop', () => {
     for (const reducible of [true, false]) {
       const h = harness({ animating: true, reducible });
       h.loop.request();
-      for (let k = 0; k < 8; k++) {
-        await h.tick(FRAME_BUDGET_MS * 3);
-        await h.finish();
-      }
+      await h.play(8, FRAME_BUDGET_MS * 3);
       const reduced = h.drawn.some((q) => q.scale < 1 || !q.antialias);
       expect(reduced, `reducible ${reducible}`).toBe(reducible);
     }
@@ -128,10 +129,7 @@ describe('FrameLoop', () => {
   it('tells the source which frames are in motion: the animation, not a lone change', async () => {
     const h = harness({ animating: true });
     h.loop.request();
-    for (let k = 0; k < 3; k++) {
-      await h.tick();
-      await h.finish();
-    }
+    await h.play(3);
     h.state.animating = false;
     await h.tick(1000);
     h.loop.request();
@@ -143,10 +141,7 @@ describe('FrameLoop', () => {
   it('never rests on a reduced picture: it waits for what it needs to draw the full one', async () => {
     const h = harness({ animating: true });
     h.loop.request();
-    for (let k = 0; k < 8; k++) {
-      await h.tick(FRAME_BUDGET_MS * 3);
-      await h.finish();
-    }
+    await h.play(8, FRAME_BUDGET_MS * 3);
     expect(h.drawn.at(-1)?.scale).toBeLessThan(1);
     // Motion stops while the full picture's pipeline is not ready.
     h.state.animating = false;
@@ -156,10 +151,7 @@ describe('FrameLoop', () => {
     expect(h.drawn.length).toBe(before);
     expect(h.loop.idle).toBe(false);
     h.state.canDraw = true;
-    for (let k = 0; k < 20; k++) {
-      await h.tick();
-      await h.finish();
-    }
+    await h.play(20);
     expect(h.drawn.slice(before)).toEqual([FULL_QUALITY]);
     expect(h.loop.idle).toBe(true);
   });
@@ -169,18 +161,12 @@ describe('FrameLoop', () => {
     h.state.reusing = true;
     h.loop.request();
     // Slow frames that reused work: the controller's level stays where it was.
-    for (let k = 0; k < 8; k++) {
-      await h.tick(FRAME_BUDGET_MS * 3);
-      await h.finish();
-    }
+    await h.play(8, FRAME_BUDGET_MS * 3);
     expect(h.controller.current).toEqual(FULL_QUALITY);
     h.state.animating = false;
     h.state.reusing = false;
     const before = h.drawn.length;
-    for (let k = 0; k < 20; k++) {
-      await h.tick();
-      await h.finish();
-    }
+    await h.play(20);
     expect(h.drawn.slice(before)).toEqual([FULL_QUALITY]);
     expect(h.loop.idle).toBe(true);
   });
