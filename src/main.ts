@@ -2,6 +2,7 @@
 // starts the renderer. Only wiring lives here.
 
 import './style.css';
+import { loadInspector, loadVideo } from './app/feature-registry';
 import { TorusApp } from './app/torus-app';
 import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
@@ -13,9 +14,8 @@ import { bindExport, fillExportSizes } from './ui/export-controls';
 import { showFatalError } from './ui/fatal-error';
 import { FocusOrigin } from './ui/focus-origin';
 import { FrameStats } from './ui/frame-stats';
-import { INSPECT_PARAM, fractionParams, parseFraction, type Fraction } from './ui/inspect-link';
-import { InspectMode } from './ui/inspect-mode';
-import { lazyInspectorView } from './ui/inspector-view';
+import { INSPECT_PARAM, fractionParams, parseFraction, type Fraction } from './scene/page-params';
+import { LazyInspectMode } from './ui/lazy-inspect-mode';
 import { bindImageInput } from './ui/image-input';
 import { pageShortcuts } from './ui/key-map';
 import { Notices } from './ui/notices';
@@ -26,7 +26,6 @@ import { buildSettingsPanel } from './ui/settings-panel';
 import { bindShortcuts, listShortcuts } from './ui/shortcuts';
 import { StateNotices, type WarningSource } from './ui/state-notices';
 import { addressWithoutIgnored, bindCopyLink, bindUrlSync } from './ui/url-sync';
-import { bindVideoControls } from './ui/video-controls';
 
 function element<T extends Element>(selector: string): T {
   const found = document.querySelector<T>(selector);
@@ -74,12 +73,12 @@ if (ignored.length > 0) {
 app.on('warning', ({ warning }) => stateNotices.warn(warning, source));
 
 const exportSize = element<HTMLSelectElement>('#export-size');
-fillExportSizes(exportSize, app.maxImageSize);
+fillExportSizes(exportSize, app.scene.maxImageSize);
 const ready = app.start().then(
   () => {
     source = 'change';
     loading.hidden = true;
-    fillExportSizes(exportSize, app.maxImageSize);
+    fillExportSizes(exportSize, app.scene.maxImageSize);
   },
   (error: unknown) => {
     loading.hidden = true;
@@ -120,33 +119,32 @@ bindControls(
 const showPanel = bindPanelToggle(element<HTMLButtonElement>('#settings-toggle'), element<HTMLElement>('#panel'));
 buildSettingsPanel(element<HTMLElement>('#settings-body'), app, report);
 
-const inspectorPanel = lazyInspectorView(
-  {
-    section: element<HTMLElement>('#inspector'),
-    summary: element<HTMLElement>('#inspect-summary'),
-    plot: element<SVGSVGElement>('#inspect-plot'),
-    roots: element<HTMLElement>('#inspect-roots'),
-    details: element<HTMLElement>('#inspect-details'),
-    copy: element<HTMLButtonElement>('#copy-inspection'),
-    json: element<HTMLTextAreaElement>('#inspection-json'),
-  },
-  notices,
-  report,
-);
-const inspector = new InspectMode(
-  app,
-  {
-    button: element<HTMLButtonElement>('#inspect'),
-    canvas,
-    section: element<HTMLElement>('#inspector'),
-    marker: element<HTMLElement>('#inspect-marker'),
-    crosshair: element<HTMLElement>('#inspect-crosshair'),
-    showPanel,
-    settingsPanel: element<HTMLElement>('#panel'),
-  },
-  inspectorPanel,
-  report,
-);
+const inspectButton = element<HTMLButtonElement>('#inspect');
+const makeInspectMode = async () =>
+  (await loadInspector()).createInspectMode(
+    app,
+    {
+      button: inspectButton,
+      canvas,
+      section: element<HTMLElement>('#inspector'),
+      marker: element<HTMLElement>('#inspect-marker'),
+      crosshair: element<HTMLElement>('#inspect-crosshair'),
+      showPanel,
+      settingsPanel: element<HTMLElement>('#panel'),
+    },
+    {
+      section: element<HTMLElement>('#inspector'),
+      summary: element<HTMLElement>('#inspect-summary'),
+      plot: element<SVGSVGElement>('#inspect-plot'),
+      roots: element<HTMLElement>('#inspect-roots'),
+      details: element<HTMLElement>('#inspect-details'),
+      copy: element<HTMLButtonElement>('#copy-inspection'),
+      json: element<HTMLTextAreaElement>('#inspection-json'),
+    },
+    notices,
+    report,
+  );
+const inspector = new LazyInspectMode(makeInspectMode, inspectButton, report);
 element<HTMLButtonElement>('#close-inspector').addEventListener('click', () => void inspector.leave().catch(report));
 void ready
   .then(() => (inspectAt ? inspector.enter(inspectAt) : undefined))
@@ -188,24 +186,29 @@ bindExport(
     save: element<HTMLButtonElement>('#save-png'),
     progress: element<HTMLProgressElement>('#export-progress'),
   },
-  app,
+  app.scene,
   notices,
 );
-bindVideoControls(
-  {
-    size: element<HTMLInputElement>('#video-size'),
-    sizeProblem: element<HTMLElement>('#video-size-problem'),
-    fps: element<HTMLSelectElement>('#video-fps'),
-    quality: element<HTMLSelectElement>('#video-quality'),
-    format: element<HTMLSelectElement>('#video-format'),
-    save: element<HTMLButtonElement>('#save-video'),
-    progress: element<HTMLProgressElement>('#video-progress'),
-    cancel: element<HTMLButtonElement>('#cancel-video'),
-    note: element<HTMLElement>('#video-note'),
-    status: element<HTMLElement>('#video-status'),
-  },
-  app,
-);
+// The video's controls are bound once the first frame is drawn; its recorder loads on the first save.
+const bindVideo = async (): Promise<void> => {
+  const { bindVideoControls } = await loadVideo();
+  bindVideoControls(
+    {
+      size: element<HTMLInputElement>('#video-size'),
+      sizeProblem: element<HTMLElement>('#video-size-problem'),
+      fps: element<HTMLSelectElement>('#video-fps'),
+      quality: element<HTMLSelectElement>('#video-quality'),
+      format: element<HTMLSelectElement>('#video-format'),
+      save: element<HTMLButtonElement>('#save-video'),
+      progress: element<HTMLProgressElement>('#video-progress'),
+      cancel: element<HTMLButtonElement>('#cancel-video'),
+      note: element<HTMLElement>('#video-note'),
+      status: element<HTMLElement>('#video-status'),
+    },
+    app,
+  );
+};
+void ready.then(bindVideo, () => undefined).catch(report);
 // The recorder keeps its own status line; the page shows it in the notice area.
 notices.mirror(element<HTMLElement>('#video-status'), 'video', (text) =>
   /^(Preparing|Recording)/.test(text) ? 'progress' : /^(Saved|Video cancelled)/.test(text) ? 'news' : 'error',

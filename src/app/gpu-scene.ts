@@ -19,7 +19,8 @@ import { FrameLoop } from './frame-loop';
 import { checkPictureSize, renderPicture, type ImageSeries } from './offscreen-pictures';
 import type { Pattern, PatternLibrary } from './pattern-library';
 import { FULL_QUALITY, QualityController, type LoopQuality } from './quality-controller';
-import type { RayInspection } from './ray-inspection';
+import type { RayInspection } from '../features/inspector/index';
+import { loadInspector } from './feature-registry';
 import { ShownPattern } from './shown-pattern';
 
 /** A frame of the animation loop as shown, and the state (its pose folded in) it was drawn for. */
@@ -148,7 +149,10 @@ export class GpuScene {
     return this.lastLoopQuality;
   }
 
-  /** A copy of the next frame the animation loop shows (at the drawing buffer's size), and its state. */
+  /**
+   * Arms a copy of the next frame the animation loop shows and resolves with it: at the drawing
+   * buffer's size (stretched as shown where it was traced smaller), and the state it was drawn for.
+   */
   loopFrame(): Promise<LoopFrame> {
     return new Promise((resolve) => {
       const earlier = this.loopCopy;
@@ -241,7 +245,7 @@ export class GpuScene {
     const { width, height } = this.canvas;
     return this.enqueue(async () => {
       // Loaded on first use: the first frame does not wait for the inspector's code.
-      const { inspectPixel, pixelProblem } = await import('./ray-inspection');
+      const { inspectPixel, pixelProblem } = await loadInspector();
       const problem = pixelProblem(x, y, width, height);
       if (problem) throw new RangeError(problem);
       const gpu = this.ready();

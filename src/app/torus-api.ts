@@ -3,56 +3,44 @@
 
 import type { Pixels } from '../gpu/canvas-readback';
 import type { ShaderPart } from '../gpu/shader-source';
-import type { SolverBenchResult } from '../gpu/solver-bench';
+import type { SolverBenchResult } from '../features/diagnostics/index';
+import { loadDiagnostics } from './feature-registry';
 import { frameValues } from '../scene/frame-values';
 import { formatState } from '../scene/params';
 import { shaderVariant } from '../scene/shader-variant';
 import type { Solver } from '../scene/state';
-import type { RayInspection } from './ray-inspection';
+import type { RayInspection } from '../features/inspector/index';
 import type { TorusApp } from './torus-app';
 
+/**
+ * Each member is the one of the same name on TorusApp, GpuScene or Diagnostics (`loseDevice` is
+ * GpuScene's `simulateDeviceLoss`), described there; here only what this layer adds: waiting for
+ * the first frame, and the state as URL text.
+ */
 export interface TorusAppApi {
   /** Resolves after the first frame's GPU work; rejects (and says so in the page) without WebGPU. */
   readonly ready: Promise<void>;
   set(params: Readonly<Record<string, unknown>>): Promise<void>;
   frame(): Promise<number>;
   pixels(): Promise<Pixels>;
+  /** TorusApp.stillState with the camera as shown, as the URL's names and value strings. */
   state(): Record<string, string>;
-  /** Everything about the ray through drawing-buffer pixel (x, y): docs/scene-contract.md. */
   inspect(x: number, y: number): Promise<RayInspection>;
   readonly debug: {
-    /** Frames submitted to the GPU since the page loaded. */
     frameCount(): number;
-    /** No frame scheduled, no GPU task queued, no device rebuild: what tests wait for before idling. */
     idle(): boolean;
-    /** The render scale and anti-aliasing the animation loop drew its last frame with. */
     loopQuality(): { scale: number; antialias: boolean };
-    /**
-     * Arms a copy of the next frame the animation loop shows and resolves with it: RGBA8 bytes at
-     * the drawing buffer's size (stretched as shown where it was traced smaller), and the state,
-     * pose included, it was drawn for (opened paused, it gives that pose's full-quality picture).
-     */
+    /** TorusApp.loopFrame, its state as URL text. */
     loopFrame(): Promise<Pixels & { state: Record<string, string> }>;
-    /**
-     * Draws the benchmark peer, a plain page's classic solve and Lambert light over the whole
-     * canvas with the current camera; its GPU milliseconds.
-     */
     peerFrame(): Promise<number>;
-    /** Draws a pass that only clears the canvas (the floor of any frame); its GPU milliseconds. */
     trivialFrame(): Promise<number>;
-    /**
-     * Intersects every pixel ray of the current camera at width×height with one solver, alone;
-     * with `results`, also each ray's world distance (-1 a miss) and whether the march decided it.
-     */
     benchSolver(
       width: number,
       height: number,
       solver: Solver,
       options?: { results?: boolean },
     ): Promise<SolverBenchReport>;
-    /** Loses the GPU device as a reset would; resolves once the app has recovered. */
     loseDevice(): Promise<void>;
-    /** Compiles WGSL files as the app does; the errors with file and line. */
     shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]>;
   };
 }
@@ -70,6 +58,8 @@ declare global {
 
 export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi {
   const settled = ready.catch(() => undefined);
+  // The diagnostics' code, once the first frame is drawn.
+  const diagnostics = () => ready.then(loadDiagnostics);
   return {
     ready,
     async set(params) {
@@ -78,40 +68,40 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
     },
     async frame() {
       await ready;
-      return app.frame();
+      return app.scene.frame();
     },
     async pixels() {
       await ready;
-      return app.pixels();
+      return app.scene.pixels();
     },
     state: () => formatState(app.stillState({ explicitEye: true })),
     async inspect(x, y) {
       await ready;
-      return app.inspect(x, y);
+      return app.scene.inspect(x, y);
     },
     debug: {
-      frameCount: () => app.frameCount,
-      idle: () => app.idle,
-      loopQuality: () => ({ ...app.loopQuality }),
+      frameCount: () => app.scene.frameCount,
+      idle: () => app.scene.idle,
+      loopQuality: () => ({ ...app.scene.loopQuality }),
       loopFrame: async () => {
         await ready;
         const { pixels, state } = await app.loopFrame();
         return { ...pixels, state: formatState(state) };
       },
       peerFrame: async () => {
-        await ready;
-        return app.withGpu((gpu, state, seconds, canvas) =>
-          gpu.diagnostics.peerFrame(frameValues(state, seconds, canvas.width, canvas.height)),
+        const { diagnosticsOf } = await diagnostics();
+        return app.scene.withGpu((gpu, state, seconds, canvas) =>
+          diagnosticsOf(gpu).peerFrame(frameValues(state, seconds, canvas.width, canvas.height)),
         );
       },
       trivialFrame: async () => {
-        await ready;
-        return app.withGpu((gpu) => gpu.diagnostics.trivialFrame());
+        const { diagnosticsOf } = await diagnostics();
+        return app.scene.withGpu((gpu) => diagnosticsOf(gpu).trivialFrame());
       },
       benchSolver: async (width, height, solver, options = {}) => {
-        await ready;
-        const result = await app.withGpu((gpu, state, seconds) =>
-          gpu.diagnostics.benchSolver(
+        const { diagnosticsOf } = await diagnostics();
+        const result = await app.scene.withGpu((gpu, state, seconds) =>
+          diagnosticsOf(gpu).benchSolver(
             frameValues(state, seconds, width, height),
             solver,
             shaderVariant(state),
@@ -122,11 +112,11 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
       },
       loseDevice: async () => {
         await ready;
-        return app.simulateDeviceLoss();
+        return app.scene.simulateDeviceLoss();
       },
       shaderErrors: async (parts) => {
-        await ready;
-        return app.withGpu((gpu) => gpu.diagnostics.shaderErrors(parts));
+        const { diagnosticsOf } = await diagnostics();
+        return app.scene.withGpu((gpu) => diagnosticsOf(gpu).shaderErrors(parts));
       },
     },
   };

@@ -3,8 +3,6 @@
 // through `set`, the camera and image methods, and hear of it through `on` (app-events.ts). What
 // the state needs on the GPU, and every GPU task in turn with the frames, is gpu-scene.ts's.
 
-import type { Pixels } from '../gpu/canvas-readback';
-import type { GpuSession } from '../gpu/gpu-session';
 import type { Vec3 } from '../math/vec3';
 import { resolveEye } from '../scene/frame-values';
 import { applyParams, type ParamInput, type ParamWarning } from '../scene/params';
@@ -12,10 +10,7 @@ import { DEFAULT_STATE, foldPose, type SceneState } from '../scene/state';
 import { AnimationClock } from './animation-clock';
 import { EventHub, type AppEventKind, type AppEventOf, type AppEvents, type Unsubscribe } from './app-events';
 import { GpuScene, type LoopFrame } from './gpu-scene';
-import type { ImageSeries } from './offscreen-pictures';
 import { PatternLibrary } from './pattern-library';
-import type { LoopQuality } from './quality-controller';
-import type { RayInspection } from './ray-inspection';
 import { usableState } from './usable-state';
 
 /** The speeds of the animated pose. */
@@ -27,7 +22,8 @@ export class TorusApp implements AppEvents {
   private readonly clock = new AnimationClock();
   private readonly events = new EventHub();
   readonly patterns = new PatternLibrary();
-  private readonly scene: GpuScene;
+  /** What the state needs on the GPU: frames, read-backs, off-screen pictures, inspections. */
+  readonly scene: GpuScene;
 
   constructor(
     canvas: HTMLCanvasElement,
@@ -54,7 +50,7 @@ export class TorusApp implements AppEvents {
     await this.scene.prepareFirstFrame();
     if (this.state.animate) this.clock.start();
     // The session was made with this state's pipelines; frame() waits for any the sizing changed.
-    await this.frame();
+    await this.scene.frame();
     performance.mark('torus:first-frame');
     this.scene.startLoop();
   }
@@ -63,35 +59,10 @@ export class TorusApp implements AppEvents {
     return this.state;
   }
 
-  /** The quality the animation loop drew its last frame at. */
-  get loopQuality(): LoopQuality {
-    return this.scene.loopQuality;
-  }
-
   /** A copy of the next frame the animation loop shows, and its state with the camera as shown. */
   async loopFrame(): Promise<LoopFrame> {
     const frame = await this.scene.loopFrame();
     return { ...frame, state: { ...frame.state, eye: resolveEye(frame.state, this.scene.aspect) } };
-  }
-
-  /** Frames submitted to the GPU so far (render on demand keeps this still when idle). */
-  get frameCount(): number {
-    return this.scene.frameCount;
-  }
-
-  /** No frame scheduled, no GPU task queued, no device rebuild (a change still loading may yet ask). */
-  get idle(): boolean {
-    return this.scene.idle;
-  }
-
-  /** Largest picture side the device can render (for exports). */
-  get maxImageSize(): number {
-    return this.scene.maxImageSize;
-  }
-
-  /** The picture's width over its height. */
-  get aspect(): number {
-    return this.scene.aspect;
   }
 
   /** The camera position in use: the state's, or the fitted view for this canvas. */
@@ -138,50 +109,6 @@ export class TorusApp implements AppEvents {
     this.announce(this.state);
     await this.set({ pattern: pattern.name });
     return pattern.name;
-  }
-
-  /** Draws one frame now; resolves with its GPU milliseconds (wall time without timestamps). */
-  frame(): Promise<number> {
-    return this.scene.frame();
-  }
-
-  /** Draws one frame and reads the canvas texture back. */
-  pixels(): Promise<Pixels> {
-    return this.scene.pixels();
-  }
-
-  /** This moment's picture at width×height (camera as on screen), rendered off screen. */
-  renderImage(
-    width: number,
-    height: number,
-    onProgress: (fraction: number) => void = () => undefined,
-  ): Promise<Pixels> {
-    return this.scene.renderImage(width, height, onProgress);
-  }
-
-  /**
-   * Pictures at width×height of this moment's settings (camera as on screen; later changes are not
-   * followed) at chosen animated times, rendered off screen into one target kept until `close()`.
-   */
-  imageSeries(width: number, height: number): ImageSeries {
-    return this.scene.imageSeries(width, height);
-  }
-
-  /** Everything about the ray through drawing-buffer pixel (x, y); rejects for a point off the picture. */
-  inspect(x: number, y: number): Promise<RayInspection> {
-    return this.scene.inspect(x, y);
-  }
-
-  /** Runs `task` on the GPU session in turn with the frames (after any device rebuild). */
-  withGpu<T>(
-    task: (gpu: GpuSession, state: SceneState, seconds: number, canvas: HTMLCanvasElement) => Promise<T>,
-  ): Promise<T> {
-    return this.scene.withGpu(task);
-  }
-
-  /** Test hook: loses the GPU device as a reset would; resolves once the app has recovered. */
-  simulateDeviceLoss(): Promise<void> {
-    return this.scene.simulateDeviceLoss();
   }
 
   /** Makes `next` the state: tells the listeners, prepares what it needs, then draws. */

@@ -6,9 +6,7 @@
 import { CanvasReadback, type Pixels } from './canvas-readback';
 import { FrameTimer, type FrameTimestamps } from './frame-timer';
 import { GpuUnavailableError, requestGpu, type GpuContext } from './gpu-context';
-import { GpuDiagnostics } from './gpu-diagnostics';
 import { MipmapGenerator } from './mipmaps';
-import type { RayInspector } from './ray-inspector';
 import { PATTERN_FORMAT, fallbackTexture, type TextureUploader } from './textures';
 import type { PictureFormats } from './torus-pipelines';
 import { TorusRenderer } from './torus-renderer';
@@ -55,9 +53,6 @@ export function srgbFormat(format: GPUTextureFormat): GPUTextureFormat {
 export class GpuSession {
   /** Set when the app itself destroys the device: that loss is not recovered from. */
   private closing = false;
-  /** Benchmark and diagnostic passes, made on first use. */
-  readonly diagnostics: GpuDiagnostics;
-  private inspector: Promise<RayInspector> | null = null;
 
   private constructor(
     readonly context: GpuContext,
@@ -69,11 +64,7 @@ export class GpuSession {
     /** Shown when a pattern cannot be loaded. */
     readonly fallback: GPUTexture,
     private readonly mipmaps: MipmapGenerator,
-  ) {
-    this.diagnostics = new GpuDiagnostics(context, formats, (encode) =>
-      this.submit(encode, { readPixels: false, timed: true }),
-    );
-  }
+  ) {}
 
   /** `onLost` hears of every loss of the device except the one `close()` causes. */
   static async create(
@@ -133,18 +124,6 @@ export class GpuSession {
   /** What pattern textures are uploaded with. */
   get uploader(): TextureUploader {
     return { device: this.device, mipmaps: this.mipmaps };
-  }
-
-  /** The ray inspector, loaded and made on first use (its code is not part of the first frame's). */
-  rayInspector(): Promise<RayInspector> {
-    if (!this.inspector) {
-      const made = import('./ray-inspector').then(({ RayInspector }) => RayInspector.create(this.device));
-      made.catch(() => {
-        if (this.inspector === made) this.inspector = null;
-      });
-      this.inspector = made;
-    }
-    return this.inspector;
   }
 
   get device(): GPUDevice {

@@ -43,6 +43,9 @@ export interface AssembledShader {
 /** A WGSL file of `shaders/` and its text. */
 export const part = (file: string, code: string): ShaderPart => ({ file: `shaders/${file}`, code });
 
+/** A feature's own WGSL file, named by its path from the repository's root. */
+export const featurePart = (path: string, code: string): ShaderPart => ({ file: path, code });
+
 /** The solver: the quartic's set-up, the straight-line march and the full search. */
 export const SOLVER_PARTS: readonly ShaderPart[] = [
   part('camera-ray.wgsl', cameraRay),

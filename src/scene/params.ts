@@ -3,6 +3,7 @@
 // One table defines every parameter; `applyParams` also serves `torusApp.set()`. Kept in one file
 // (near 300 lines) so that the table and its reading rules are read together.
 
+import { PAGE_PARAM_NAMES } from './page-params';
 import type { Vec3 } from '../math/vec3';
 import {
   DEFAULT_MINOR_RATIO,
@@ -153,12 +154,6 @@ const PARAMS = {
 
 export type ParamName = keyof typeof PARAMS;
 export const PARAM_NAMES = Object.keys(PARAMS) as ParamName[];
-
-/**
- * Parameters the page reads itself, outside the scene state: the ray inspector's `inspect=fx,fy`
- * (src/ui/inspect-link.ts). Never warned about as unknown here, never part of state().
- */
-export const PAGE_PARAM_NAMES: readonly string[] = ['inspect'];
 
 export type ParamInput = Readonly<Record<string, unknown>>;
 

@@ -16,7 +16,7 @@ export interface SettingsApp extends AppEvents {
   getState(): SceneState;
   currentEye(): Vec3;
   /** The picture's width over its height. */
-  readonly aspect: number;
+  readonly scene: { readonly aspect: number };
   set(params: ParamValues): Promise<void>;
 }
 
@@ -80,7 +80,7 @@ function rangeControl(setting: RangeSetting, app: SettingsApp, report: Report): 
   input.addEventListener('input', () => {
     const value = sliderValue(setting, Number(input.value));
     output.textContent = format(setting, value);
-    const context: WriteContext = { state: app.getState(), eye: app.currentEye(), aspect: app.aspect };
+    const context: WriteContext = { state: app.getState(), eye: app.currentEye(), aspect: app.scene.aspect };
     app.set(setting.write(value, context)).catch(report);
   });
   row.append(output);

@@ -6,7 +6,8 @@
 // text; anything else is described, never echoed into the page.
 
 import type { AppEvents } from '../app/app-events';
-import { formatParam, PAGE_PARAM_NAMES, PARAM_NAMES, type ParamName, type ParamWarning } from '../scene/params';
+import { PAGE_PARAM_NAMES } from '../scene/page-params';
+import { formatParam, PARAM_NAMES, type ParamName, type ParamWarning } from '../scene/params';
 import type { SceneState } from '../scene/state';
 import type { Notice, Notices } from './notices';
 

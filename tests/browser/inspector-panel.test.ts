@@ -50,6 +50,15 @@ function openWith(query: string, options: OpenOptions): Promise<AppPage> {
 const summary = (page: Page) => page.$eval('#inspect-summary', (p) => p.textContent ?? '');
 const sectionShown = (page: Page) => page.$eval('#inspector', (s) => !(s as HTMLElement).hidden);
 
+/** Inspect mode's code loads on its first use: waits for the section it opens. */
+const waitForSection = (page: Page) =>
+  waitInPage(
+    page,
+    'the inspector section to open',
+    () => !document.querySelector<HTMLElement>('#inspector')!.hidden,
+    [],
+  );
+
 /** Waits until the panel shows an inspection of the current state (not the prompt, not busy). */
 function waitForInspection(page: Page): Promise<void> {
   return waitInPage(
@@ -92,8 +101,8 @@ describe('desktop, 1280 × 800', () => {
   it('in inspect mode a drag still orbits, and a click picks the pixel', async () => {
     const { page } = app;
     await page.click('#inspect');
+    await waitForSection(page);
     expect(await page.$eval('#inspect', (b) => b.getAttribute('aria-pressed'))).toBe('true');
-    expect(await sectionShown(page)).toBe(true);
     const eye = (await appState(page)).eye;
     const at = onRing(torus);
     await page.mouse.move(at.x, at.y);
@@ -149,7 +158,7 @@ describe('desktop, 1280 × 800', () => {
     const { page } = app;
     await page.focus('#view');
     await page.keyboard.press('i');
-    expect(await sectionShown(page)).toBe(true);
+    await waitForSection(page);
     expect(await page.$eval('#inspect-crosshair', (c) => (c as HTMLElement).hidden)).toBe(false);
     // The crosshair starts at the centre, in the hole: a miss, said in words.
     await page.keyboard.press('Enter');
@@ -251,7 +260,7 @@ describe('phone, 390 × 844', () => {
     const tapAt = async (x: number, y: number) => page.touchscreen.tap(x, y);
     const button = await boxOf(page, '#inspect');
     await tapAt(button.x + button.width / 2, button.y + button.height / 2);
-    expect(await sectionShown(page)).toBe(true);
+    await waitForSection(page);
     await waitInPage(
       page,
       'the picture to end above the panel',

@@ -6,9 +6,9 @@
 // Misses say why, and a point off the picture is refused in words.
 
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { RayInspection } from '../../src/app/ray-inspection';
-import { quarticRealRoots } from '../../src/math/depressed-quartic';
-import { pixelRay } from '../../src/scene/pixel-ray';
+import type { RayInspection } from '../../src/features/inspector/inspection';
+import { quarticRealRoots } from '../../src/features/inspector/depressed-quartic';
+import { pixelRay } from '../../src/features/inspector/pixel-ray';
 import { DEFAULT_STATE, type SceneState } from '../../src/scene/state';
 import { add, scale } from '../../src/math/vec3';
 import { FLOAT64 } from '../oracles/arithmetic';

@@ -3,7 +3,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { checkPictureSize } from '../../../src/app/offscreen-pictures';
-import { pixelProblem } from '../../../src/app/ray-inspection';
+import { pixelProblem } from '../../../src/features/inspector/inspection';
 
 describe('checkPictureSize', () => {
   it('takes whole sides from 1 to the limit', () => {

@@ -3,8 +3,8 @@
 
 import { readdirSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { PEER_SHADER_PARTS } from '../../../src/gpu/peer-renderer';
-import { INSPECT_SHADER_PARTS } from '../../../src/gpu/ray-inspector';
+import { PEER_SHADER_PARTS } from '../../../src/features/diagnostics/peer';
+import { INSPECT_SHADER_PARTS } from '../../../src/features/inspector/ray-pass';
 import {
   EDGE_SHADER_PARTS,
   MIPMAP_SHADER_PARTS,
@@ -14,7 +14,7 @@ import {
   describeCompilation,
   pipelineConstants,
 } from '../../../src/gpu/shader-source';
-import { SOLVER_BENCH_SHADER_PARTS } from '../../../src/gpu/solver-bench';
+import { SOLVER_BENCH_SHADER_PARTS } from '../../../src/features/diagnostics/solver-bench';
 import { MARCH_STEPS, MARCH_STEPS_AFTER } from '../../../src/scene/solver-constants';
 
 const PROGRAMS = [
@@ -60,10 +60,16 @@ describe('assembleShader', () => {
     expect(describeCompilation(shader, [message])).toEqual(['shaders/b.wgsl:2:7: error: unresolved identifier']);
   });
 
-  it('uses every file in shaders/ in a shader program', () => {
-    const files = readdirSync(new URL('../../../shaders/', import.meta.url)).filter((f) => f.endsWith('.wgsl'));
+  it("uses every file in shaders/ and the features' WGSL in a shader program", () => {
+    const root = new URL('../../../', import.meta.url);
+    const wgsl = (folder: string) =>
+      readdirSync(new URL(folder, root))
+        .filter((f) => f.endsWith('.wgsl'))
+        .map((f) => `${folder}${f}`);
+    const features = readdirSync(new URL('src/features/', root)).map((name) => `src/features/${name}/`);
+    const files = [wgsl('shaders/'), ...features.map(wgsl)].flat();
     const used = new Set(PROGRAMS.flat().map((p) => p.file));
-    expect([...used].sort()).toEqual(files.map((f) => `shaders/${f}`).sort());
+    expect([...used].sort()).toEqual(files.sort());
   });
 
   it('declares the shared group 0 in bindings.wgsl alone wherever a program includes it', () => {

@@ -3,7 +3,7 @@
 // equator), where a trace started from a rounded sphere entry would begin inside the tube.
 
 import { describe, expect, it } from 'vitest';
-import { quarticRealRoots } from '../../../src/math/depressed-quartic';
+import { quarticRealRoots } from '../../../src/features/inspector/depressed-quartic';
 import { dot, normalize, scale, sub, type Vec3 } from '../../../src/math/vec3';
 import { sphereTrace } from '../../oracles/reference-tracer';
 import { seededRandom, uniform } from '../../support/random';

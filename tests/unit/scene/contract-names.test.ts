@@ -4,7 +4,8 @@
 // on a parameter the two read as different kinds (a switch, a choice, a number).
 
 import { describe, expect, it } from 'vitest';
-import { PAGE_PARAM_NAMES, PARAM_NAMES, applyParams, formatState, parseQuery } from '../../../src/scene/params';
+import { PAGE_PARAM_NAMES } from '../../../src/scene/page-params';
+import { PARAM_NAMES, applyParams, formatState, parseQuery } from '../../../src/scene/params';
 import {
   BUILT_IN_PATTERNS,
   DEFAULT_STATE,

@@ -3,7 +3,7 @@
 // whole number of frames, the last frame is held for the rest of the turn (between half a step and
 // a step and a half). Times are seconds; speeds degrees per second.
 
-import type { SceneState } from './state';
+import type { SceneState } from '../../scene/state';
 
 /** Longest video recorded: six minutes at 60 fps, a turn at 1 °/s (the slowest slider speed). */
 export const MAX_TURN_FRAMES = 21_600;

@@ -3,7 +3,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_STATE } from '../../../src/scene/state';
-import { formatFraction, fractionOf, fractionParams, parseFraction, pixelAt } from '../../../src/ui/inspect-link';
+import { formatFraction, fractionOf, fractionParams, parseFraction, pixelAt } from '../../../src/scene/page-params';
 import { stateLink } from '../../../src/ui/url-sync';
 
 describe('inspect=fx,fy', () => {

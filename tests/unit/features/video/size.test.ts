@@ -2,7 +2,7 @@
 // else with the nearest size that can be used.
 
 import { describe, expect, it } from 'vitest';
-import { checkVideoSize, parseVideoSize } from '../../../src/ui/video-size';
+import { checkVideoSize, parseVideoSize } from '../../../../src/features/video/size';
 
 describe('parseVideoSize', () => {
   it('reads W×H written in the usual ways', () => {

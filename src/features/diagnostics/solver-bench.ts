@@ -4,29 +4,29 @@
 // closed-form baseline in one pass. Timed from the start of the first pass to the end of the last
 // with GPU timestamps (wall time without them). Built on first use; never part of a frame.
 
-import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
-import type { FrameValues } from '../scene/frame-values';
-import type { SolverField } from '../scene/shader-variant';
-import { SOLVER_CONSTANTS } from '../scene/solver-constants';
-import type { Solver } from '../scene/state';
-import { FrameTimer } from './frame-timer';
-import solverBench from '../../shaders/solver-bench.wgsl?raw';
+import { FRAME_SIZE, writeFrameUniforms } from '../../scene/frame-uniforms';
+import type { FrameValues } from '../../scene/frame-values';
+import type { SolverField } from '../../scene/shader-variant';
+import { SOLVER_CONSTANTS } from '../../scene/solver-constants';
+import type { Solver } from '../../scene/state';
+import { FrameTimer } from '../../gpu/frame-timer';
+import solverBench from './solver-bench.wgsl?raw';
 import {
   BINDINGS_PART,
   SOLVER_PARTS,
   assembleShader,
   compileShader,
-  part,
+  featurePart,
   pipelineConstants,
   type AssembledShader,
   type ShaderPart,
-} from './shader-source';
+} from '../../gpu/shader-source';
 
 /** The solver alone in compute passes: the benchmark and the GPU side of the twin check. */
 export const SOLVER_BENCH_SHADER_PARTS: readonly ShaderPart[] = [
   BINDINGS_PART,
   ...SOLVER_PARTS,
-  part('solver-bench.wgsl', solverBench),
+  featurePart('src/features/diagnostics/solver-bench.wgsl', solverBench),
 ];
 
 export interface SolverBenchResult {

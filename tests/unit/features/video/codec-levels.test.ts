@@ -3,8 +3,13 @@
 // strings and bitrates each format asks the encoder for.
 
 import { describe, expect, it } from 'vitest';
-import { AV1_LEVELS, AVC_LEVELS, VP9_LEVELS, levelFor } from '../../../src/app/codec-levels';
-import { VIDEO_FORMATS, encoderConfig, videoBitrate, type VideoFormatName } from '../../../src/app/video-codecs';
+import { AV1_LEVELS, AVC_LEVELS, VP9_LEVELS, levelFor } from '../../../../src/features/video/codec-levels';
+import {
+  VIDEO_FORMATS,
+  encoderConfig,
+  videoBitrate,
+  type VideoFormatName,
+} from '../../../../src/features/video/codecs';
 
 const format = (name: VideoFormatName) => VIDEO_FORMATS.find((f) => f.name === name)!;
 

@@ -2,10 +2,10 @@
 // says how it went, or why there is none. Loaded with the recorder on the first save, so that the
 // first frame's script stays as small as it was.
 
-import type { VideoFormatName, VideoQuality } from '../app/video-codecs';
-import { VideoCancelled, recordTurn, type VideoSource } from '../app/video-export';
-import type { TurnFrames } from '../scene/turn-frames';
-import { parseVideoSize } from './video-size';
+import type { VideoFormatName, VideoQuality } from './codecs';
+import { VideoCancelled, recordTurn, type VideoSource } from './export';
+import type { TurnFrames } from './turn-frames';
+import { parseVideoSize } from './size';
 
 export interface VideoChoices {
   readonly size: string;

@@ -4,7 +4,7 @@
 // them. The horizontal axis is the world distance from the eye, d = (t - tMin)·R; y grows downwards
 // (SVG), with F = 0 on the middle line.
 
-import { quarticAt, type QuarticCoefficients } from '../math/depressed-quartic';
+import { quarticAt, type QuarticCoefficients } from './depressed-quartic';
 
 export interface QuarticAlongRay {
   readonly coefficients: QuarticCoefficients;

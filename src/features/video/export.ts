@@ -10,11 +10,11 @@ import {
   StreamTarget,
   WebMOutputFormat,
 } from 'mediabunny';
-import type { Pixels } from '../gpu/canvas-readback';
-import { frameEnd, frameTime, type TurnFrames } from '../scene/turn-frames';
+import type { Pixels } from '../../gpu/canvas-readback';
+import { frameEnd, frameTime, type TurnFrames } from './turn-frames';
 import { BlobFile } from './blob-file';
-import { chooseEncoder, type VideoFormat, type VideoRequest } from './video-codecs';
-import type { ImageSeries } from './offscreen-pictures';
+import { chooseEncoder, type VideoFormat, type VideoRequest } from './codecs';
+import type { ImageSeries } from '../../app/offscreen-pictures';
 
 export interface VideoSource {
   imageSeries(width: number, height: number): ImageSeries;

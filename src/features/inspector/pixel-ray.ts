@@ -3,12 +3,12 @@
 // centre, where F along it is the depressed quartic t⁴ + A t² + B t + C (shaders/torus-quartic.wgsl).
 // The ray inspector's reference; t = tMin is the eye, and world distance = (t - tMin)·R.
 
-import type { QuarticCoefficients } from '../math/depressed-quartic';
-import { apply, transpose, worldFromObject, type Mat3 } from '../math/rotation';
-import { dot, scale, sub, type Vec3 } from '../math/vec3';
-import { cameraBasis, primaryRayDir } from './camera';
-import { resolveEye } from './frame-values';
-import { poseAt, type SceneState } from './state';
+import type { QuarticCoefficients } from './depressed-quartic';
+import { apply, transpose, worldFromObject, type Mat3 } from '../../math/rotation';
+import { dot, scale, sub, type Vec3 } from '../../math/vec3';
+import { cameraBasis, primaryRayDir } from '../../scene/camera';
+import { resolveEye } from '../../scene/frame-values';
+import { poseAt, type SceneState } from '../../scene/state';
 
 export interface PixelRay {
   readonly eye: Vec3;

@@ -7,8 +7,8 @@ import {
   quarticAt,
   quarticRealRoots,
   type QuarticCoefficients,
-} from '../../../src/math/depressed-quartic';
-import { seededRandom, uniform } from '../../support/random';
+} from '../../../../src/features/inspector/depressed-quartic';
+import { seededRandom, uniform } from '../../../support/random';
 
 /** (t - r1)(t - r2)(t - r3)(t - r4) with r1 + r2 + r3 + r4 = 0, as (A, B, C). */
 function fromRoots(r: readonly [number, number, number, number]): QuarticCoefficients {

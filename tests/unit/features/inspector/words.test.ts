@@ -4,7 +4,7 @@
 
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import type { RayInspection } from '../../../src/app/ray-inspection';
+import type { RayInspection } from '../../../../src/features/inspector/inspection';
 import {
   AA_RAYS,
   cssColour,
@@ -13,7 +13,7 @@ import {
   missWords,
   rootWords,
   summaryWords,
-} from '../../../src/ui/inspect-words';
+} from '../../../../src/features/inspector/words';
 
 const HIT: RayInspection = {
   pixel: [10, 20],
@@ -82,7 +82,7 @@ describe('the rows of an inspection', () => {
   });
 
   it('count the rays an anti-aliased pixel blends as the shader does', () => {
-    const shader = readFileSync(new URL('../../../shaders/supersample.wgsl', import.meta.url), 'utf8');
+    const shader = readFileSync(new URL('../../../../shaders/supersample.wgsl', import.meta.url), 'utf8');
     expect(Number(/const AA_SAMPLES: i32 = (\d+);/.exec(shader)?.[1])).toBe(AA_RAYS);
   });
 });

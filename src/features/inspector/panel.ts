@@ -3,10 +3,10 @@
 // lists marked, the roots in words, the details of a hit or why it misses) and copies it as JSON.
 // It only renders what it is given; the mode (src/ui/inspect-mode.ts) decides what and when.
 
-import type { RayInspection } from '../app/ray-inspection';
-import { PLOT_HEIGHT, PLOT_WIDTH, quarticPlot, type RootKind } from './inspect-plot';
-import { cssColour, detailRows, formatNumber, rootWords, summaryWords } from './inspect-words';
-import type { Notices } from './notices';
+import type { RayInspection } from './inspection';
+import { PLOT_HEIGHT, PLOT_WIDTH, quarticPlot, type RootKind } from './plot';
+import { cssColour, detailRows, formatNumber, rootWords, summaryWords } from './words';
+import type { Notices } from '../../ui/notices';
 
 const SVG = 'http://www.w3.org/2000/svg';
 /** Room under the plot for the distance labels. */

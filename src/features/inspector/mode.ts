@@ -1,20 +1,21 @@
-// Inspect mode: the toolbar's Inspect button (aria-pressed) or I turns it on; the inspector's
+// Inspect mode: the toolbar's Inspect button (aria-pressed) or I turns it on (the page's
+// LazyInspectMode loads this feature on that first use and forwards to it); the inspector's
 // section of the panel opens with it and the animation pauses (it resumes on leaving if it was
 // playing; Play meanwhile leaves the mode). A tap on the picture, or Enter on the keyboard
 // crosshair, inspects that pixel; the point is kept as a fraction of the canvas, marked by a DOM
 // overlay (never drawn into the canvas), and inspected again whenever the state or the canvas size
 // changes. Escape, the button or I leave the mode.
 
-import type { AppEvents } from '../app/app-events';
-import type { RayInspection } from '../app/ray-inspection';
-import type { SceneState } from '../scene/state';
-import { fractionOf, pixelAt, type Fraction } from './inspect-link';
-import type { InspectorView } from './inspector-view';
+import type { AppEvents } from '../../app/app-events';
+import type { RayInspection } from './inspection';
+import type { SceneState } from '../../scene/state';
+import { fractionOf, pixelAt, type Fraction } from '../../scene/page-params';
+import type { InspectorPanel } from './panel';
 
 export interface InspectedApp extends AppEvents {
   getState(): SceneState;
   set(params: Record<string, string>): Promise<void>;
-  inspect(x: number, y: number): Promise<RayInspection>;
+  readonly scene: { inspect(x: number, y: number): Promise<RayInspection> };
 }
 
 export interface InspectModeElements {
@@ -47,11 +48,10 @@ export class InspectMode {
   constructor(
     private readonly app: InspectedApp,
     private readonly elements: InspectModeElements,
-    private readonly panel: InspectorView,
+    private readonly panel: InspectorPanel,
     private readonly report: (error: unknown) => void,
   ) {
-    const { button, canvas } = elements;
-    button.addEventListener('click', () => void this.toggle().catch(report));
+    const { canvas } = elements;
     app.on('state', ({ state }) => {
       if (!this.on) return;
       // Play while inspecting: the inspector describes a still picture, so it steps aside.
@@ -184,7 +184,7 @@ export class InspectMode {
     const { width, height } = this.elements.canvas;
     const [x, y] = pixelAt(point, width, height);
     try {
-      const inspection = await this.app.inspect(x, y);
+      const inspection = await this.app.scene.inspect(x, y);
       if (request !== this.latest || !this.on) return;
       this.panel.render(inspection, [width, height]);
       this.elements.section.setAttribute('aria-busy', 'false');

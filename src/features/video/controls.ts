@@ -5,17 +5,16 @@
 // recording itself (video-recording.ts, the recorder, the muxer) loads on the first save. No GPU
 // calls here.
 
-import type { AppEvents } from '../app/app-events';
-import type { ImageSeries } from '../app/offscreen-pictures';
-import { planTurn, type TurnFrames } from '../scene/turn-frames';
-import type { SceneState } from '../scene/state';
-import { TypedField } from './typed-field';
-import { checkVideoSize, type VideoSizeValue } from './video-size';
+import type { AppEvents } from '../../app/app-events';
+import type { ImageSeries } from '../../app/offscreen-pictures';
+import { planTurn, type TurnFrames } from './turn-frames';
+import type { SceneState } from '../../scene/state';
+import { TypedField } from '../../ui/typed-field';
+import { checkVideoSize, type VideoSizeValue } from './size';
 
 export interface VideoApp extends AppEvents {
-  readonly maxImageSize: number;
   getState(): SceneState;
-  imageSeries(width: number, height: number): ImageSeries;
+  readonly scene: { readonly maxImageSize: number; imageSeries(width: number, height: number): ImageSeries };
 }
 
 export interface VideoElements {
@@ -63,7 +62,7 @@ export function bindVideoControls(elements: VideoElements, app: VideoApp): void 
     save.disabled = recording !== null || encoderMissing || !turn.ok || !typed.ok;
   };
   const sizeField = new TypedField(size, elements.sizeProblem, {
-    check: (text) => checkVideoSize(text, app.maxImageSize),
+    check: (text) => checkVideoSize(text, app.scene.maxImageSize),
     apply: reflect,
   });
   sizeField.onCheck(reflect);
@@ -87,13 +86,13 @@ export function bindVideoControls(elements: VideoElements, app: VideoApp): void 
     setBusy(controller);
     status.textContent = 'Preparing the video…';
     try {
-      const { recordVideo } = await import('./video-recording');
+      const { recordVideo } = await import('./recording');
       const choices = {
         size: `${typed.value.width}x${typed.value.height}`,
         quality: quality.value,
         format: format.value,
       };
-      await recordVideo(app, turn.frames, choices, progress, status, controller.signal);
+      await recordVideo(app.scene, turn.frames, choices, progress, status, controller.signal);
     } catch (error) {
       status.textContent = `The video recorder could not be loaded: ${error instanceof Error ? error.message : String(error)}`;
     } finally {

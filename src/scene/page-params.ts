@@ -1,11 +1,14 @@
-// The inspector's place in a link: `inspect=fx,fy`, fractions (0 to 1) of the canvas's width and
-// height, read with the contract's rules (Number() of the trimmed text). It is page state, not
-// scene state: torusApp.state() leaves it out, and Copy link and the address carry it while the
+// Parameters of the page, outside the scene state: the inspector's place in a link, `inspect=fx,fy`,
+// fractions (0 to 1) of the canvas's width and height, read with the contract's rules (Number() of
+// the trimmed text). torusApp.state() leaves it out; Copy link and the address carry it while the
 // inspector is open. Converts between a fraction and the drawing-buffer pixel it falls in.
 
 export type Fraction = readonly [fx: number, fy: number];
 
 export const INSPECT_PARAM = 'inspect';
+
+/** Names the scene's parser leaves to the page: never warned about as unknown, never in state(). */
+export const PAGE_PARAM_NAMES: readonly string[] = [INSPECT_PARAM];
 
 /** Digits a link keeps: a step of 1e-4 is finer than half a pixel of a 4096-pixel side. */
 const DIGITS = 4;

@@ -3,8 +3,8 @@
 // drive it through its WritableStream.
 
 import { describe, expect, it } from 'vitest';
-import { BlobFile } from '../../../src/app/blob-file';
-import { seededRandom } from '../../support/random';
+import { BlobFile } from '../../../../src/features/video/blob-file';
+import { seededRandom } from '../../../support/random';
 
 async function bytes(blob: Blob): Promise<Uint8Array> {
   return new Uint8Array(await blob.arrayBuffer());

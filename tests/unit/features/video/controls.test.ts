@@ -1,7 +1,7 @@
 // What the video note says of one turn: its frames and length, and whether the loop is seamless.
 
 import { describe, expect, it } from 'vitest';
-import { describeTurn } from '../../../src/ui/video-controls';
+import { describeTurn } from '../../../../src/features/video/controls';
 
 const turn = { fps: 30, turnSeconds: 12, count: 360 };
 

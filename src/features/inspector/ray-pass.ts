@@ -1,34 +1,34 @@
-// The ray inspector's GPU side: one compute invocation (shaders/inspect.wgsl) that solves the ray
+// The ray inspector's GPU side: one compute invocation (ray-pass.wgsl) that solves the ray
 // through one pixel centre with the picture's own code and reads everything back: the solve that
 // drew the pixel, the full search's roots run to the end, the closed form's roots, the surface
 // record and the light. Its pipelines (one per shader variant), buffers and bind groups are made
 // once; never part of a frame.
 
-import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
-import type { FrameValues } from '../scene/frame-values';
-import { overrideConstants, variantKey, type ShaderVariant } from '../scene/shader-variant';
-import type { Filter } from '../scene/state';
-import inspect from '../../shaders/inspect.wgsl?raw';
-import { keptObject } from './kept-objects';
+import { FRAME_SIZE, writeFrameUniforms } from '../../scene/frame-uniforms';
+import type { FrameValues } from '../../scene/frame-values';
+import { overrideConstants, variantKey, type ShaderVariant } from '../../scene/shader-variant';
+import type { Filter } from '../../scene/state';
+import rayPass from './ray-pass.wgsl?raw';
+import { keptObject } from '../../gpu/kept-objects';
 import {
   BINDINGS_PART,
   PICTURE_PARTS,
   assembleShader,
   compileShader,
-  part,
+  featurePart,
   pipelineConstants,
   type AssembledShader,
   type ShaderPart,
-} from './shader-source';
+} from '../../gpu/shader-source';
 
 /** One ray's solve, roots, surface and light, in a compute pass (loaded with the inspector). */
 export const INSPECT_SHADER_PARTS: readonly ShaderPart[] = [
   BINDINGS_PART,
   ...PICTURE_PARTS,
-  part('inspect.wgsl', inspect),
+  featurePart('src/features/inspector/ray-pass.wgsl', rayPass),
 ];
 
-/** The sixteen vec4 rows shaders/inspect.wgsl writes, in its order. */
+/** The sixteen vec4 rows ray-pass.wgsl writes, in its order. */
 export type InspectionRows = readonly (readonly [number, number, number, number])[];
 
 const RESULT_BYTES = 16 * 16;
@@ -166,4 +166,17 @@ export class RayInspector {
       }),
     );
   }
+}
+
+const devices = new WeakMap<GPUDevice, Promise<RayInspector>>();
+
+/** The ray inspector of `device`, made on the first ask (a failed make is asked again next time). */
+export function rayInspectorOf(device: GPUDevice): Promise<RayInspector> {
+  let made = devices.get(device);
+  if (!made) {
+    made = RayInspector.create(device);
+    made.catch(() => devices.delete(device));
+    devices.set(device, made);
+  }
+  return made;
 }

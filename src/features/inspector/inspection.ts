@@ -3,15 +3,15 @@
 // reference of the same ray (src/scene/pixel-ray.ts). Distances are world distances from the eye
 // along the unit ray; roots are those ahead of the eye, ascending.
 
-import { quarticRealRoots, type QuarticCoefficients } from '../math/depressed-quartic';
-import { apply } from '../math/rotation';
-import { normalize, scale, type Vec3 } from '../math/vec3';
-import type { GpuSession } from '../gpu/gpu-session';
-import type { InspectionRows } from '../gpu/ray-inspector';
-import { frameValues } from '../scene/frame-values';
-import { pixelRay, type PixelRay } from '../scene/pixel-ray';
-import { shaderVariant } from '../scene/shader-variant';
-import type { SceneState } from '../scene/state';
+import { quarticRealRoots, type QuarticCoefficients } from './depressed-quartic';
+import { apply } from '../../math/rotation';
+import { normalize, scale, type Vec3 } from '../../math/vec3';
+import type { GpuSession } from '../../gpu/gpu-session';
+import { rayInspectorOf, type InspectionRows } from './ray-pass';
+import { frameValues } from '../../scene/frame-values';
+import { pixelRay, type PixelRay } from './pixel-ray';
+import { shaderVariant } from '../../scene/shader-variant';
+import type { SceneState } from '../../scene/state';
 
 export type MissReason = 'outside the bound' | 'no real root' | 'roots only behind the eye';
 
@@ -162,7 +162,7 @@ export async function inspectPixel(
   const [width, height] = size;
   const [x, y] = [Math.floor(pixel[0]), Math.floor(pixel[1])];
   const variant = shaderVariant(state);
-  const inspector = await gpu.rayInspector();
+  const inspector = await rayInspectorOf(gpu.device);
   const rows = await inspector.inspect(
     frameValues(state, seconds, width, height),
     variant,

@@ -3,7 +3,7 @@
 // point, the normal, the angles, the texel, the light, the anti-aliasing, the solver that decided
 // it). Numbers are world units; angles are shown in degrees. No DOM here.
 
-import { SAME_ROOT, type MissReason, type RayInspection } from '../app/ray-inspection';
+import { SAME_ROOT, type MissReason, type RayInspection } from './inspection';
 
 /** Rays an anti-aliased pixel blends (shaders/supersample.wgsl's AA_SAMPLES; a unit test holds the two). */
 export const AA_RAYS = 8;

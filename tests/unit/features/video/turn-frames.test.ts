@@ -2,8 +2,14 @@
 // where a turn is not a whole number of frames, and the motions that keep the loop from closing.
 
 import { describe, expect, it } from 'vitest';
-import { MAX_TURN_FRAMES, frameEnd, frameTime, planTurn, type TurnFrames } from '../../../src/scene/turn-frames';
-import { seededRandom, uniform } from '../../support/random';
+import {
+  MAX_TURN_FRAMES,
+  frameEnd,
+  frameTime,
+  planTurn,
+  type TurnFrames,
+} from '../../../../src/features/video/turn-frames';
+import { seededRandom, uniform } from '../../../support/random';
 
 const still = { tiltSpeed: 0, lightSpeed: 0 };
 

@@ -3,7 +3,7 @@
 // MIN_VIDEO_SIDE, and no larger than the GPU renders. A size that cannot be used comes with the
 // nearest one that can (the same shape where it is too large), for the field to suggest.
 
-import type { Checked } from './typed-field';
+import type { Checked } from '../../ui/typed-field';
 
 export const MIN_VIDEO_SIDE = 16;
 

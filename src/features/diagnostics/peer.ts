@@ -1,28 +1,28 @@
-// The benchmark peer: the plain classic-solver page's one full-screen pass (shaders/peer.wgsl),
+// The benchmark peer: the plain classic-solver page's one full-screen pass (peer.wgsl),
 // with its own uniforms, built once. The app's frames are reported as a ratio to it, measured in
 // the same page and interleaved.
 
-import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
-import type { FrameValues } from '../scene/frame-values';
-import { passTimestamps, type FrameTimestamps } from './frame-timer';
-import { createFullscreenPipeline } from './fullscreen-pipeline';
-import peer from '../../shaders/peer.wgsl?raw';
+import { FRAME_SIZE, writeFrameUniforms } from '../../scene/frame-uniforms';
+import type { FrameValues } from '../../scene/frame-values';
+import { passTimestamps, type FrameTimestamps } from '../../gpu/frame-timer';
+import { createFullscreenPipeline } from '../../gpu/fullscreen-pipeline';
+import peer from './peer.wgsl?raw';
 import {
   BINDINGS_PART,
   CLASSIC_PARTS,
   FULLSCREEN_PART,
   assembleShader,
   compileShader,
-  part,
+  featurePart,
   type ShaderPart,
-} from './shader-source';
+} from '../../gpu/shader-source';
 
 /** The plain classic-solver page's one pass. */
 export const PEER_SHADER_PARTS: readonly ShaderPart[] = [
   BINDINGS_PART,
   FULLSCREEN_PART,
   ...CLASSIC_PARTS,
-  part('peer.wgsl', peer),
+  featurePart('src/features/diagnostics/peer.wgsl', peer),
 ];
 
 export class PeerRenderer {

@@ -4,11 +4,17 @@
 // that misses the sphere).
 
 import { describe, expect, it } from 'vitest';
-import { quarticRealRoots } from '../../../src/math/depressed-quartic';
-import { pixelRay } from '../../../src/scene/pixel-ray';
-import { DEFAULT_STATE } from '../../../src/scene/state';
-import { PLOT_WIDTH, localScale, quarticPlot, sampleParameters, signedLog } from '../../../src/ui/inspect-plot';
-import { seededRandom } from '../../support/random';
+import { quarticRealRoots } from '../../../../src/features/inspector/depressed-quartic';
+import { pixelRay } from '../../../../src/features/inspector/pixel-ray';
+import { DEFAULT_STATE } from '../../../../src/scene/state';
+import {
+  PLOT_WIDTH,
+  localScale,
+  quarticPlot,
+  sampleParameters,
+  signedLog,
+} from '../../../../src/features/inspector/plot';
+import { seededRandom } from '../../../support/random';
 
 /** The plot's points as [x, y] pairs, read back from its path. */
 const points = (path: string) =>

@@ -1,0 +1,4 @@
+// The video feature's entry, loaded through src/app/feature-registry.ts once the first frame is
+// drawn: the Save video controls; the recorder itself (recording.ts, the muxer) loads on the first save.
+
+export { bindVideoControls } from './controls';
