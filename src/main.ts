@@ -180,7 +180,6 @@ bindCopyLink(
   inspectorLink,
 );
 bindExport(
-  canvas,
   {
     size: exportSize,
     save: element<HTMLButtonElement>('#save-png'),

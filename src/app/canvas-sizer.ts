@@ -1,6 +1,8 @@
 // Drawing-buffer size of the canvas: exactly `size=WxH` when given (CSS size W/dpr × H/dpr),
 // otherwise the canvas's box in device pixels, followed through a ResizeObserver and capped so
-// that very large or high-DPR screens stay real-time.
+// that very large or high-DPR screens stay real-time. That is the still picture's size; while the
+// picture moves the loop may present a smaller buffer (`present`), which the compositor stretches
+// over the same box. A fixed size is never presented smaller.
 
 import type { CanvasSize } from '../scene/state';
 
@@ -20,6 +22,8 @@ export function capSize(size: CanvasSize, maxSide: number, maxPixels = MAX_FILL_
 
 export class CanvasSizer {
   private observer: ResizeObserver | null = null;
+  private still: CanvasSize | null = null;
+  private fixed = false;
 
   constructor(
     private readonly canvas: HTMLCanvasElement,
@@ -31,6 +35,7 @@ export class CanvasSizer {
   apply(size: CanvasSize | null): void {
     this.observer?.disconnect();
     this.observer = null;
+    this.fixed = size !== null;
     if (size) {
       const dpr = window.devicePixelRatio || 1;
       this.canvas.classList.add('fixed-size');
@@ -53,7 +58,26 @@ export class CanvasSizer {
     }
   }
 
+  /** The drawing buffer of a still picture (the canvas's, before the first sizing). */
+  get stillSize(): CanvasSize {
+    return this.still ?? { width: this.canvas.width, height: this.canvas.height };
+  }
+
+  /** Presents the buffer at `scale` of the still size per axis (1: the still size; a fixed size stays). */
+  present(scale: number): void {
+    const { width, height } = this.stillSize;
+    const factor = this.fixed ? 1 : Math.min(1, scale);
+    const presented = {
+      width: Math.max(1, Math.round(width * factor)),
+      height: Math.max(1, Math.round(height * factor)),
+    };
+    if (this.canvas.width === presented.width && this.canvas.height === presented.height) return;
+    this.canvas.width = presented.width;
+    this.canvas.height = presented.height;
+  }
+
   private resize(size: CanvasSize): void {
+    this.still = size;
     if (this.canvas.width === size.width && this.canvas.height === size.height) return;
     this.canvas.width = size.width;
     this.canvas.height = size.height;

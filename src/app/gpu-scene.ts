@@ -22,6 +22,7 @@ import { FULL_QUALITY, QualityController, type LoopQuality } from './quality-con
 import type { RayInspection } from '../features/inspector/index';
 import { loadInspector } from './feature-registry';
 import { ShownPattern } from './shown-pattern';
+import { stretchPixels } from './stretched-pixels';
 
 /** A frame of the animation loop as shown, and the state (its pose folded in) it was drawn for. */
 export interface LoopFrame {
@@ -35,6 +36,9 @@ export interface SceneSource {
   seconds(): number;
 }
 
+/** The smallest share per side of the still buffer that a moving picture is presented at. */
+const MIN_PRESENTATION = 0.5;
+
 export class GpuScene {
   private gpu: GpuSession | null = null;
   private sizer: CanvasSizer | null = null;
@@ -42,6 +46,9 @@ export class GpuScene {
   private lastLoopQuality: LoopQuality = FULL_QUALITY;
   /** Armed by loopFrame(): takes a copy of the next loop frame. */
   private loopCopy: ((frame: LoopFrame) => void) | null = null;
+  /** The presented buffer's share of the still one's width in the last frame (1: full size). */
+  private presented = 1;
+  private readonly quality = new QualityController(window.devicePixelRatio || 1);
   private readonly loop = new FrameLoop(
     {
       // A frame whose pipeline is still being built is skipped; follow() asks again once it is ready.
@@ -56,14 +63,16 @@ export class GpuScene {
         // The state this frame is drawn for, read before it starts; only a copy needs it.
         const drawn = copy ? foldPose(this.state, this.source.seconds()) : null;
         const frame = await this.render({ readPixels: copy !== null, asked: false, quality, moving });
-        if (copy && drawn && frame.pixels) copy({ pixels: frame.pixels, state: drawn });
-        this.lastLoopQuality = frame.quality;
+        const { width, height } = this.drawingSize;
+        if (copy && drawn && frame.pixels) copy({ pixels: stretchPixels(frame.pixels, width, height), state: drawn });
+        const scale = frame.quality.scale * this.presented;
+        this.lastLoopQuality = { ...frame.quality, scale };
         const { milliseconds, gpu } = frame;
-        this.events.emit({ kind: 'frame', milliseconds, gpu, scale: frame.quality.scale });
-        return frame.full ? 'full' : frame.reused ? 'reused' : 'reduced';
+        this.events.emit({ kind: 'frame', milliseconds, gpu, scale });
+        return frame.full && this.presented === 1 ? 'full' : frame.reused ? 'reused' : 'reduced';
       },
     },
-    new QualityController(window.devicePixelRatio || 1),
+    this.quality,
   );
   private readonly recovery = new DeviceRecovery(
     () => this.restore(),
@@ -109,6 +118,7 @@ export class GpuScene {
 
   /** After the first frame: the loop draws on while animating, and its reduced pipeline is built. */
   startLoop(): void {
+    this.quality.useRatio(this.ladderRatio());
     if (this.state.animate) this.requestRender();
     this.prepareLoopPipelines();
   }
@@ -124,6 +134,7 @@ export class GpuScene {
         this.gpu.renderer.prepareTexture(this.shown.texture, next.filter);
       if (next.size?.width !== previous.size?.width || next.size?.height !== previous.size?.height) {
         this.sizer?.apply(next.size);
+        this.quality.useRatio(this.ladderRatio());
       }
     }
     await Promise.all(waits);
@@ -183,9 +194,15 @@ export class GpuScene {
     return Math.min(MAX_CANVAS_SIZE, this.maxImageSize);
   }
 
-  /** Width over height of the drawing buffer. */
+  /** The drawing buffer of a still picture; a moving one may be presented smaller. */
+  get drawingSize(): { readonly width: number; readonly height: number } {
+    return this.sizer?.stillSize ?? { width: this.canvas.width, height: this.canvas.height };
+  }
+
+  /** Width over height of the still picture's drawing buffer. */
   get aspect(): number {
-    return this.canvas.width / Math.max(1, this.canvas.height);
+    const { width, height } = this.drawingSize;
+    return width / Math.max(1, height);
   }
 
   /** Draws one frame now; resolves with its GPU milliseconds (wall time without timestamps). */
@@ -242,7 +259,7 @@ export class GpuScene {
 
   /** Everything about the ray through drawing-buffer pixel (x, y); rejects for a point off the picture. */
   inspect(x: number, y: number): Promise<RayInspection> {
-    const { width, height } = this.canvas;
+    const { width, height } = this.drawingSize;
     return this.enqueue(async () => {
       // Loaded on first use: the first frame does not wait for the inspector's code.
       const { inspectPixel, pixelProblem } = await loadInspector();
@@ -257,7 +274,10 @@ export class GpuScene {
   withGpu<T>(
     task: (gpu: GpuSession, state: SceneState, seconds: number, canvas: HTMLCanvasElement) => Promise<T>,
   ): Promise<T> {
-    return this.enqueue(() => task(this.ready(), this.state, this.source.seconds(), this.canvas));
+    return this.enqueue(() => {
+      this.sizer?.present(1);
+      return task(this.ready(), this.state, this.source.seconds(), this.canvas);
+    });
   }
 
   private createSession(): Promise<GpuSession> {
@@ -323,10 +343,26 @@ export class GpuScene {
     if (this.state.view === 'shaded') void this.gpu?.renderer.prepareReshade(reduced).catch(() => undefined);
   }
 
+  /**
+   * Above one device pixel per CSS pixel, a moving picture is presented at CSS resolution, or half
+   * the buffer's per side where that is more (no pass over a full high-DPR buffer keeps up on a CPU
+   * adapter, and a third per side blurs too much); the still picture keeps the full buffer.
+   */
+  private movingPresentation(): number {
+    const dpr = window.devicePixelRatio || 1;
+    return dpr > 1 && !this.state.size ? Math.max(1 / dpr, MIN_PRESENTATION) : 1;
+  }
+
+  /** The quality ladder is that of the buffer presented: its device pixels per CSS pixel. */
+  private ladderRatio(): number {
+    return (window.devicePixelRatio || 1) * this.movingPresentation();
+  }
+
   /** The canvas's targets, made when its size or the view changes rather than in a frame. */
   private prepareCanvasTargets(): void {
     const variant = shaderVariant(this.state);
-    this.gpu?.renderer.prepareTargets(this.canvas.width, this.canvas.height, {
+    const { width, height } = this.drawingSize;
+    this.gpu?.renderer.prepareTargets(width, height, {
       scaled: this.state.view === 'shaded',
       antialias: variant.aa,
     });
@@ -347,7 +383,11 @@ export class GpuScene {
     const texture = this.shown.texture;
     if (!texture) throw new Error('The renderer is not ready.');
     this.submittedFrames += 1;
-    const scene = { state: this.state, seconds: this.source.seconds(), canvas: this.canvas, texture };
+    this.sizer?.present(!options.asked && options.moving ? this.movingPresentation() : 1);
+    this.presented = this.canvas.width / Math.max(1, this.drawingSize.width);
+    // A smaller buffer keeps the still picture's camera: its fitted eye is the full buffer's.
+    const shown = this.presented < 1 ? { ...this.state, eye: resolveEye(this.state, this.aspect) } : this.state;
+    const scene = { state: shown, seconds: this.source.seconds(), canvas: this.canvas, texture };
     const { readPixels, quality, moving } = options;
     return drawCanvasFrame(gpu, scene, { readPixels, quality, moving, timed: options.asked || this.state.stats });
   }

@@ -37,7 +37,8 @@ export function qualityLadder(devicePixelRatio: number): LoopQuality[] {
 }
 
 export class QualityController {
-  private readonly ladder: LoopQuality[];
+  private ladder: LoopQuality[];
+  private ratio: number;
   private level = 0;
   private over = 0;
   /** The shortest interval of the current run of frames over budget. */
@@ -48,7 +49,19 @@ export class QualityController {
     devicePixelRatio: number,
     private readonly budgetMs = FRAME_BUDGET_MS,
   ) {
+    this.ratio = devicePixelRatio;
     this.ladder = qualityLadder(devicePixelRatio);
+  }
+
+  /** The ladder for a drawing buffer of `devicePixelRatio` device pixels per CSS pixel; a new one starts at the top. */
+  useRatio(devicePixelRatio: number): void {
+    if (devicePixelRatio === this.ratio) return;
+    this.ratio = devicePixelRatio;
+    this.ladder = qualityLadder(devicePixelRatio);
+    this.level = 0;
+    this.over = 0;
+    this.under = 0;
+    this.overBy = Number.POSITIVE_INFINITY;
   }
 
   /** The quality of the next frame while the picture moves. */

@@ -8,6 +8,8 @@ import { fillOptions } from './select-options';
 
 export interface ExportApp {
   readonly maxImageSize: number;
+  /** The still picture's drawing buffer (a moving one may be presented smaller). */
+  readonly drawingSize: { readonly width: number; readonly height: number };
   renderImage(width: number, height: number, onProgress: (fraction: number) => void): Promise<Pixels>;
 }
 
@@ -46,15 +48,11 @@ export function fillExportSizes(select: HTMLSelectElement, maxSize: number): voi
   if (fitting.some(({ value }) => value === chosen)) select.value = chosen;
 }
 
-export function bindExport(
-  canvas: HTMLCanvasElement,
-  elements: ExportElements,
-  app: ExportApp,
-  notices: Notices,
-): void {
+export function bindExport(elements: ExportElements, app: ExportApp, notices: Notices): void {
   const { size, save, progress } = elements;
   const saveNow = async (): Promise<void> => {
-    const [width, height] = size.value === 'canvas' ? [canvas.width, canvas.height] : size.value.split('x').map(Number);
+    const [width, height] =
+      size.value === 'canvas' ? [app.drawingSize.width, app.drawingSize.height] : size.value.split('x').map(Number);
     if (!width || !height) return;
     save.disabled = true;
     const started = performance.now();

@@ -6,7 +6,7 @@
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession, type AppPage } from './support/browser-session';
-import { pollUntil, waitForFrames, waitForIdle } from './support/waits';
+import { pollUntil, waitForFrames, waitForIdle, waitInPage } from './support/waits';
 
 let session: BrowserSession;
 
@@ -110,6 +110,47 @@ describe('adaptive quality', () => {
     // Half-size frames stretched are about 32 dB; a frame of another pose or spin far less.
     for (const db of psnr) expect(db).toBeGreaterThan(36);
     await page.close();
+  });
+
+  it('at a device pixel ratio of 2 presents the moving picture at CSS resolution, and the still one at the full buffer', async () => {
+    // A small window: the drawing buffer of a still picture stays within this file's largest canvas.
+    const view = { width: 320, height: 300, deviceScaleFactor: 2 };
+    const playing = await session.open('spinAxis=torus', view);
+    const { page } = playing;
+    const buffer = () =>
+      page.$eval('#view', (c) => {
+        const canvas = c as HTMLCanvasElement;
+        const box = canvas.getBoundingClientRect();
+        return { width: canvas.width, height: canvas.height, cssWidth: box.width, cssHeight: box.height };
+      });
+    await waitInPage(
+      page,
+      'a loop frame presented at CSS resolution',
+      () => {
+        const canvas = document.querySelector<HTMLCanvasElement>('#view')!;
+        return Math.abs(canvas.width - canvas.getBoundingClientRect().width) <= 1;
+      },
+      [],
+    );
+    expect((await loopQuality(page)).scale).toBeLessThanOrEqual(0.5);
+    // A copy of a moving frame is stretched to the still picture's buffer.
+    const copy = await page.evaluate(async () => {
+      const frame = await window.torusApp.debug.loopFrame();
+      return [frame.width, frame.height];
+    });
+    await page.click('#pause');
+    await waitForIdle(page);
+    const still = await buffer();
+    expect([still.width, still.height]).toEqual([Math.round(still.cssWidth * 2), Math.round(still.cssHeight * 2)]);
+    expect(copy).toEqual([still.width, still.height]);
+    expect(await loopQuality(page)).toEqual({ scale: 1, antialias: true });
+    const paused = await shownCanvas(page);
+    const state = await page.evaluate(() => window.torusApp.state());
+    const fresh = await session.open(new URLSearchParams(state).toString(), view);
+    await waitForIdle(fresh.page);
+    expect(Buffer.from(await shownCanvas(fresh.page)).equals(Buffer.from(paused))).toBe(true);
+    expect(playing.problems).toEqual([]);
+    await Promise.all([page.close(), fresh.page.close()]);
   });
 
   it('never reduces a debug view', async () => {

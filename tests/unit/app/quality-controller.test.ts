@@ -79,3 +79,17 @@ describe('QualityController', () => {
     expect(controller.current).toEqual(level);
   });
 });
+
+describe('QualityController.useRatio', () => {
+  it('takes the ladder of the new ratio and starts it at full quality; the same ratio changes nothing', () => {
+    const controller = new QualityController(2);
+    for (let k = 0; k < 20; k++) controller.record(FRAME_BUDGET_MS * 3);
+    expect(controller.lowest.scale).toBeCloseTo(0.25, 12);
+    const settled = controller.current;
+    controller.useRatio(2);
+    expect(controller.current).toEqual(settled);
+    controller.useRatio(1);
+    expect(controller.current).toEqual(FULL_QUALITY);
+    expect(controller.lowest.scale).toBeCloseTo(0.5, 12);
+  });
+});
