@@ -125,7 +125,10 @@ function wrongRays(A: Arithmetic, seed: number, count: number, solve: Solve) {
   return { wrong, hits, decided, maxIterations };
 }
 
-describe('searchTorus twin against the float64 reference', () => {
+// 20000 rays take a few seconds, longer on a busy machine: the time is not what these tests check.
+const MANY_RAYS = { timeout: 60_000 };
+
+describe('searchTorus twin against the float64 reference', MANY_RAYS, () => {
   it('is exact in double precision on 20000 random camera rays', () => {
     const result = wrongRays(FLOAT64, 1, 20000, search);
     expect(result.wrong).toEqual([]);
@@ -140,7 +143,7 @@ describe('searchTorus twin against the float64 reference', () => {
   });
 });
 
-describe('marchTorus twin', () => {
+describe('marchTorus twin', MANY_RAYS, () => {
   for (const A of [FLOAT64, FLOAT32]) {
     it(`agrees with the full search wherever it has decided, ${A.bits}-bit, 20000 random camera rays`, () => {
       const random = seededRandom(3);
