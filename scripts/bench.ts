@@ -38,7 +38,7 @@ const SCENES: { name: string; query: string }[] = [
   { name: 'close-up', query: 'eye=0.3,0.55,1.2&target=0.3,0.2,0' },
   { name: 'far', query: 'eye=0,1000,1732&fov=0.08' },
 ];
-const SEED_FEATURES = { aa: '0', shadows: '0', specular: '0' };
+const BASIC_PICTURE = { aa: '0', shadows: '0', specular: '0' };
 const DEFAULTS = { aa: '1', shadows: '1', specular: '1' };
 
 const median = (values: number[]): number => {
@@ -50,13 +50,13 @@ interface FrameRow {
   size: string;
   scene: string;
   peerMs: number;
-  seedMs: number;
+  basicMs: number;
   defaultsMs: number;
   noAaMs: number;
   noShadowsMs: number;
 }
 
-/** Peer, the seed's features, the defaults and the defaults without AA or shadows, interleaved. */
+/** Peer, the basic picture, the defaults and the defaults without AA or shadows, interleaved. */
 async function measureFrames(
   session: AppBrowser,
   [width, height]: readonly [number, number],
@@ -64,7 +64,7 @@ async function measureFrames(
 ): Promise<FrameRow> {
   const size = width === height ? `${width}²` : `${width}×${height}`;
   const app = await session.open(`size=${width}x${height}&animate=0&stats=0${scene.query ? `&${scene.query}` : ''}`);
-  const settings = [SEED_FEATURES, DEFAULTS, { ...DEFAULTS, aa: '0' }, { ...DEFAULTS, shadows: '0' }];
+  const settings = [BASIC_PICTURE, DEFAULTS, { ...DEFAULTS, aa: '0' }, { ...DEFAULTS, shadows: '0' }];
   const times = await app.page.evaluate(
     async (rounds, warmUp, variants) => {
       // No named helpers in here: the script runner would wrap them in a helper the page lacks.
@@ -88,12 +88,12 @@ async function measureFrames(
   );
   if (app.problems.length > 0) throw new Error(app.problems.join('\n'));
   await app.page.close();
-  const [seed = [], defaults = [], noAa = [], noShadows = []] = times.frames;
+  const [basic = [], defaults = [], noAa = [], noShadows = []] = times.frames;
   return {
     size,
     scene: scene.name,
     peerMs: median(times.peer),
-    seedMs: median(seed),
+    basicMs: median(basic),
     defaultsMs: median(defaults),
     noAaMs: median(noAa),
     noShadowsMs: median(noShadows),
@@ -202,15 +202,15 @@ try {
   const frames: FrameRow[] = [];
   for (const size of SIZES) for (const scene of SCENES) frames.push(await measureFrames(session, size, scene));
   console.log(
-    '| size | scene | peer ms | seed features ms | ÷ peer | defaults ms | ÷ peer | AA share | shadows share |',
+    '| size | scene | peer ms | basic picture ms | ÷ peer | defaults ms | ÷ peer | AA share | shadows share |',
   );
   console.log('|---|---|---:|---:|---:|---:|---:|---:|---:|');
   for (const r of frames) {
     console.log(
-      `| ${r.size} | ${r.scene} | ${r.peerMs.toFixed(2)} | ${r.seedMs.toFixed(2)} | ${ratio(r.seedMs, r.peerMs)} | ${r.defaultsMs.toFixed(2)} | ${ratio(r.defaultsMs, r.peerMs)} | ${share(r.noAaMs, r.defaultsMs)} | ${share(r.noShadowsMs, r.defaultsMs)} |`,
+      `| ${r.size} | ${r.scene} | ${r.peerMs.toFixed(2)} | ${r.basicMs.toFixed(2)} | ${ratio(r.basicMs, r.peerMs)} | ${r.defaultsMs.toFixed(2)} | ${ratio(r.defaultsMs, r.peerMs)} | ${share(r.noAaMs, r.defaultsMs)} | ${share(r.noShadowsMs, r.defaultsMs)} |`,
     );
   }
-  console.log('(seed features: aa=0&shadows=0&specular=0; AA and shadows share: 1 - frame without it ÷ default frame)');
+  console.log('(basic picture: aa=0&shadows=0&specular=0; AA and shadows share: 1 - frame without it ÷ default frame)');
 
   const solvers = await measureSolvers(session);
   console.log(`\nSolver alone (compute passes, ${solvers.rays} rays of the default view, ${solvers.timing}):`);

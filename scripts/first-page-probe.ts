@@ -1,7 +1,7 @@
 // npx tsx scripts/first-page-probe.ts [launches]: does the app's first page in a freshly launched
 // headless Chromium get a GPU? Each launch opens the app page first (no warm-up page), records
 // every requestAdapter() answer and how the start ended, then closes the browser. Prints one line
-// per launch and a summary; docs/reliability.md holds the figures it gave.
+// per launch and a summary; docs/results/2026-12-15-reliability.md holds the figures it gave.
 
 import { launchChromium } from '../tools/browser/chromium';
 import { startStaticServer } from '../tools/browser/static-server';

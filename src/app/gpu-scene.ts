@@ -2,9 +2,8 @@
 // loop and device-loss recovery, drawing the state its app holds. Every GPU task (a frame, a
 // read-back, an off-screen picture, a ray inspection) runs in turn with the frames, after any
 // device rebuild. It owns no state of the scene: it asks `source` for the state and the time.
-// Kept whole here: that queue and what each task needs of the session. Apart: one canvas frame
-// (canvas-frame.ts), off-screen pictures (offscreen-pictures.ts), the pattern on show
-// (shown-pattern.ts) and the device-loss retries (device-recovery.ts).
+// One canvas frame (canvas-frame.ts), off-screen pictures (offscreen-pictures.ts), the pattern on
+// show (shown-pattern.ts) and the device-loss retries (device-recovery.ts) have files of their own.
 
 import type { Pixels } from '../gpu/canvas-readback';
 import { GpuSession, type OffscreenTarget } from '../gpu/gpu-session';

@@ -2,9 +2,8 @@
 // marched in straight-line code and shaded), the refine pass (the full search for the pixels the
 // march left undecided), with anti-aliasing the edge and supersampling passes, and below full
 // scale the upscale pass; for a moving frame whose surface has not moved, the reshade pass alone.
-// Owns its uniforms, samplers, bind groups, pipelines and per-size
-// targets, all made once; a frame writes the uniforms and encodes its passes. Kept in one file
-// (near 300 lines): the passes of a frame share its targets, bind groups and timestamps.
+// Owns its uniforms, samplers, bind groups, pipelines and per-size targets, all made once; a frame
+// writes the uniforms and encodes its passes, which share those targets, bind groups and timestamps.
 
 import { FRAME_SIZE, writeFrameUniforms } from '../scene/frame-uniforms';
 import type { FramePlan } from '../scene/frame-values';
@@ -313,7 +312,7 @@ export class TorusRenderer {
 
 /**
  * One sampler per filter mode, all with repeat addressing so the whole-number repeats tile:
- * `nearest` (the seed's; the shader reads texels directly and the sampler goes unused) and
+ * `nearest` (the default; the shader reads texels directly and the sampler goes unused) and
  * `linear` read level 0 only; `trilinear` blends mip levels; `anisotropic` adds up to 16 samples
  * along the footprint's long axis.
  */

@@ -47,7 +47,7 @@ export function primaryRayDir(
 
 /**
  * How much of the picture's half-height (or half-width, whichever is smaller) the torus's bounding
- * sphere spans in the fitted view, measured on the image plane: the seed's framing (a margin of
+ * sphere spans in the fitted view, measured on the image plane: the default framing (a margin of
  * 1.12 around the sphere at a 45° field of view), kept for every field of view. Measured as an angle
  * instead, a wide field of view would leave the torus a speck in the middle of the picture.
  */

@@ -1,7 +1,7 @@
 // URL parameters of the scene contract: parsing with the contract's rules (Number() of the trimmed
 // text, first occurrence wins, bad values ignored with a warning) and formatting back to strings.
-// One table defines every parameter; `applyParams` also serves `torusApp.set()`. Kept in one file
-// (near 300 lines) so that the table and its reading rules are read together.
+// One table defines every parameter with its reading rules; `applyParams` also serves
+// `torusApp.set()`.
 
 import { PAGE_PARAM_NAMES } from './page-params';
 import type { Vec3 } from '../math/vec3';

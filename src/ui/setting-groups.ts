@@ -41,7 +41,7 @@ const sizeCamera = new SizeCamera();
 const lit = (s: SceneState) => s.view === 'shaded' || s.view === 'shadow';
 const shaded = (s: SceneState) => s.view === 'shaded';
 
-/** What each filter does and costs: frame times against Nearest, measured on a software GPU (docs/ux.md). */
+/** What each filter does and costs: frame times against Nearest, measured on a software GPU (docs/results/2026-12-17-ux.md). */
 export const FILTER_NOTES: Record<Filter, { label: string; what: string }> = {
   nearest: {
     label: 'Nearest (sharp)',

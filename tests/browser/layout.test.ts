@@ -1,6 +1,6 @@
 // The page's layout at 1280 × 800, on a 390 × 844 phone (touch, both orientations, with safe-area
 // insets) and with a fixed canvas size: the picture fills the page and comes first on the phone,
-// the panel folds away and never covers the torus, the seed's controls and Pause are always in
+// the panel folds away and never covers the torus, Pattern, Texture and Pause are always in
 // view, nothing moves when the readout, a notice or the export progress appears, and with `size`
 // nothing overlaps the centred canvas. A screenshot of each layout goes to tests/output.
 
