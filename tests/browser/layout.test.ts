@@ -28,7 +28,7 @@ beforeAll(async () => {
 });
 afterAll(async () => session?.close());
 
-const SEED_CONTROLS = ['#pattern', '#texture', '#pause'];
+const ALWAYS_SHOWN = ['#pattern', '#texture', '#pause'];
 
 async function tapOn(page: Page, selector: string): Promise<void> {
   const box = await boxOf(page, selector);
@@ -57,7 +57,7 @@ describe('desktop, 1280 × 800', () => {
     expect(new Set(tops).size).toBe(1);
     const torus = await torusBox(app.page);
     expect(intersects(torus, panel)).toBe(false);
-    for (const selector of SEED_CONTROLS) expect(await reachable(app.page, selector), selector).toBe(true);
+    for (const selector of ALWAYS_SHOWN) expect(await reachable(app.page, selector), selector).toBe(true);
   });
 
   it('moves nothing when the readout, a notice and the export progress appear', async () => {
@@ -130,7 +130,7 @@ describe('phone, 390 × 844, touch', () => {
     const torus = await torusBox(app.page);
     expect(intersects(torus, await boxOf(app.page, '.toolbar'))).toBe(false);
     expect(await app.page.$eval('#panel', (p) => (p as HTMLElement).hidden)).toBe(true);
-    for (const selector of SEED_CONTROLS) expect(await reachable(app.page, selector), selector).toBe(true);
+    for (const selector of ALWAYS_SHOWN) expect(await reachable(app.page, selector), selector).toBe(true);
   });
 
   it('opens the settings under the picture, and a setting changes with the torus in view', async () => {
@@ -186,7 +186,7 @@ describe('phone, 390 × 844, touch', () => {
     expect(small).toEqual([]);
   });
 
-  it('follows an orientation change, keeping the seed controls and Pause in view', async () => {
+  it('follows an orientation change, keeping Pattern, Texture and Pause in view', async () => {
     await phoneViewport(app.page, true);
     await waitInPage(
       app.page,
@@ -198,7 +198,7 @@ describe('phone, 390 × 844, touch', () => {
     const [canvas, stage] = [await boxOf(app.page, '#view'), await boxOf(app.page, '#stage')];
     expect(canvas).toEqual(stage);
     expect(await app.page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(844);
-    for (const selector of SEED_CONTROLS) expect(await reachable(app.page, selector), selector).toBe(true);
+    for (const selector of ALWAYS_SHOWN) expect(await reachable(app.page, selector), selector).toBe(true);
     await phoneViewport(app.page);
     await waitInPage(
       app.page,
@@ -262,7 +262,7 @@ describe('a fixed canvas size', () => {
       [320, 568],
     ] as const) {
       await app.page.setViewport({ width, height });
-      for (const selector of SEED_CONTROLS)
+      for (const selector of ALWAYS_SHOWN)
         expect(await reachable(app.page, selector), `${selector} at ${width}`).toBe(true);
     }
     await app.page.close();
