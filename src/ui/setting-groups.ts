@@ -45,7 +45,7 @@ const shaded = (s: SceneState) => s.view === 'shaded';
 export const FILTER_NOTES: Record<Filter, { label: string; what: string }> = {
   nearest: {
     label: 'Nearest (sharp)',
-    what: 'The original look: each texel a hard square, so edges are stair-stepped up close. Cheapest; choose Linear to smooth them.',
+    what: 'Each texel a hard square, so edges are stair-stepped up close. Cheapest; choose Linear to smooth them.',
   },
   linear: {
     label: 'Linear (smooth)',
