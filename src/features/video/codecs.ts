@@ -1,8 +1,8 @@
 // The video formats the app writes (VP9 or AV1 in WebM, H.264 in MP4), the bitrate of each quality,
-// and the choice of an encoder configuration through VideoEncoder.isConfigSupported. "auto" takes
-// the first this browser encodes at the size and rate asked for, in the order of VIDEO_FORMATS.
+// and the choice of a codec this browser encodes, asked of mediabunny's canEncodeVideo (which builds
+// the codec string and its level). "auto" takes the first that can, in the order of VIDEO_FORMATS.
 
-import { AV1_LEVELS, AVC_LEVELS, VP9_LEVELS, levelFor, type CodecLevel } from './codec-levels';
+import { Mp4OutputFormat, Quality, WebMOutputFormat, canEncodeVideo, type OutputFormat } from 'mediabunny';
 
 export type VideoFormatName = 'webm-vp9' | 'webm-av1' | 'mp4-avc';
 export type VideoQuality = 'low' | 'medium' | 'high' | 'best';
@@ -11,48 +11,17 @@ export interface VideoFormat {
   readonly name: VideoFormatName;
   readonly label: string;
   readonly container: 'webm' | 'mp4';
-  /** The codec's name for the muxer. */
+  /** The codec as mediabunny names it. */
   readonly codec: 'vp9' | 'av1' | 'avc';
-  readonly levels: readonly CodecLevel[];
-  /** The unit the codec's levels count a picture in. */
-  readonly block: number;
-  codecString(level: CodecLevel): string;
   /** Bitrate for the same look relative to VP9. */
   readonly bitrateFactor: number;
 }
 
 /** In the order "auto" tries them: VP9 encodes fast and plays in every current browser. */
 export const VIDEO_FORMATS: readonly VideoFormat[] = [
-  {
-    name: 'webm-vp9',
-    label: 'VP9 (WebM)',
-    container: 'webm',
-    codec: 'vp9',
-    levels: VP9_LEVELS,
-    block: 1,
-    codecString: (level) => `vp09.00.${level.code}.08`,
-    bitrateFactor: 1,
-  },
-  {
-    name: 'webm-av1',
-    label: 'AV1 (WebM)',
-    container: 'webm',
-    codec: 'av1',
-    levels: AV1_LEVELS,
-    block: 1,
-    codecString: (level) => `av01.0.${level.code}M.08`,
-    bitrateFactor: 0.75,
-  },
-  {
-    name: 'mp4-avc',
-    label: 'H.264 (MP4)',
-    container: 'mp4',
-    codec: 'avc',
-    levels: AVC_LEVELS,
-    block: 16,
-    codecString: (level) => `avc1.6400${level.code}`,
-    bitrateFactor: 1.5,
-  },
+  { name: 'webm-vp9', label: 'VP9 (WebM)', container: 'webm', codec: 'vp9', bitrateFactor: 1 },
+  { name: 'webm-av1', label: 'AV1 (WebM)', container: 'webm', codec: 'av1', bitrateFactor: 0.75 },
+  { name: 'mp4-avc', label: 'H.264 (MP4)', container: 'mp4', codec: 'avc', bitrateFactor: 1.5 },
 ];
 
 /** Bits per pixel per frame for VP9 at each quality. */
@@ -64,6 +33,11 @@ export function videoBitrate(format: VideoFormat, quality: VideoQuality, width: 
   return Math.round(Math.max(MIN_BITRATE, BITS_PER_PIXEL[quality] * format.bitrateFactor * width * height * fps));
 }
 
+/** The container of `format`; an MP4 reserves room at its start for the index, so it plays while loading. */
+export function outputFormat(format: VideoFormat): OutputFormat {
+  return format.container === 'webm' ? new WebMOutputFormat() : new Mp4OutputFormat({ fastStart: 'reserve' });
+}
+
 export interface VideoRequest {
   readonly width: number;
   readonly height: number;
@@ -72,46 +46,26 @@ export interface VideoRequest {
   readonly format: VideoFormatName | 'auto';
 }
 
-export type EncoderChoice =
-  | { readonly ok: true; readonly format: VideoFormat; readonly config: VideoEncoderConfig }
+export type CodecChoice =
+  | { readonly ok: true; readonly format: VideoFormat; readonly quality: Quality }
   | { readonly ok: false; readonly reason: string };
 
-/** The encoder configuration of `format` for `request`, or null where no level holds it. */
-export function encoderConfig(format: VideoFormat, request: VideoRequest): VideoEncoderConfig | null {
-  const { width, height, fps, quality } = request;
-  const bitrate = videoBitrate(format, quality, width, height, fps);
-  const level = levelFor(format.levels, width, height, fps, bitrate, format.block);
-  if (!level) return null;
-  return {
-    codec: format.codecString(level),
-    width,
-    height,
-    bitrate,
-    framerate: fps,
-    bitrateMode: 'variable',
-    latencyMode: 'quality',
-    ...(format.codec === 'avc' ? { avc: { format: 'avc' as const } } : {}),
-  };
-}
-
-/** The first format of the request this browser can encode, or why there is none. */
-export async function chooseEncoder(request: VideoRequest): Promise<EncoderChoice> {
+/** The first format of the request this browser can encode at its size, rate and bitrate, or why there is none. */
+export async function chooseCodec(request: VideoRequest): Promise<CodecChoice> {
   if (typeof VideoEncoder === 'undefined') {
     return { ok: false, reason: 'This browser has no WebCodecs video encoder, so it cannot save video.' };
   }
+  const { width, height, fps } = request;
   const candidates = VIDEO_FORMATS.filter((f) => request.format === 'auto' || f.name === request.format);
   for (const format of candidates) {
-    const config = encoderConfig(format, request);
-    if (!config) continue;
-    try {
-      const support = await VideoEncoder.isConfigSupported(config);
-      if (support.supported) return { ok: true, format, config };
-    } catch {
-      // A configuration the browser cannot even parse is one it does not support.
+    const bitrate = videoBitrate(format, request.quality, width, height, fps);
+    const quality = new Quality({ bitrate, bitrateMode: 'variable' });
+    if (await canEncodeVideo(format.codec, { width, height, frameRate: fps, quality })) {
+      return { ok: true, format, quality };
     }
   }
   const names = candidates.map((f) => f.label).join(', ');
-  const what = `${request.width} × ${request.height} at ${request.fps} fps`;
+  const what = `${width} × ${height} at ${fps} fps`;
   return {
     ok: false,
     reason:
