@@ -190,8 +190,9 @@ bindExport(
   notices,
 );
 // The video's controls are bound once the first frame is drawn; its recorder loads on the first save.
+// Its progress and outcome show in the notice area, as one notice.
 const bindVideo = async (): Promise<void> => {
-  const { bindVideoControls } = await loadVideo();
+  const { bindVideoControls, VIDEO_NOTICE_KINDS } = await loadVideo();
   bindVideoControls(
     {
       size: element<HTMLInputElement>('#video-size'),
@@ -206,10 +207,7 @@ const bindVideo = async (): Promise<void> => {
       status: element<HTMLElement>('#video-status'),
     },
     app,
+    (event) => notices.follow('video', event.message, VIDEO_NOTICE_KINDS[event.kind]),
   );
 };
 void ready.then(bindVideo, () => undefined).catch(report);
-// The recorder keeps its own status line; the page shows it in the notice area.
-notices.mirror(element<HTMLElement>('#video-status'), 'video', (text) =>
-  /^(Preparing|Recording)/.test(text) ? 'progress' : /^(Saved|Video cancelled)/.test(text) ? 'news' : 'error',
-);

@@ -140,19 +140,13 @@ export class Notices {
   }
 
   /**
-   * Shows the text of `status`, a status line another part of the page keeps (the video
-   * recorder's), as the notice `key` whenever it changes: progress is updated in place, and
-   * empty text clears the notice.
+   * Shows `text` as the notice `key`, for a task that reports as it goes (the video recorder):
+   * progress updates a progress notice in place; anything else replaces it.
    */
-  mirror(status: HTMLElement, key: string, kindOf: (text: string) => NoticeKind): void {
-    const follow = () => {
-      const text = status.textContent ?? '';
-      const shown = this.keyed.get(key);
-      if (!text) this.clear(key);
-      else if (shown?.shown && shown.kind === 'progress' && kindOf(text) === 'progress') shown.update(text);
-      else this.show(text, { key, kind: kindOf(text) });
-    };
-    new MutationObserver(follow).observe(status, { childList: true, characterData: true, subtree: true });
+  follow(key: string, text: string, kind: NoticeKind): void {
+    const shown = this.keyed.get(key);
+    if (shown?.shown && shown.kind === 'progress' && kind === 'progress') shown.update(text);
+    else this.show(text, { key, kind });
   }
 
   private dropOldUnkeyed(): void {

@@ -1,7 +1,7 @@
 // "Save video" through the real controls: a 96×96, 12-frame turn is saved, read back with mediabunny
 // and holds the right frames, size and duration, its frames matching pixels() at their times;
 // Cancel stops a recording and the app goes on; a spin speed of 0, bad sizes, a browser without
-// WebCodecs and one without any codec each get a clear message.
+// WebCodecs and one without any codec each get a clear message, an outcome the notice of its kind.
 
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -27,6 +27,9 @@ afterAll(async () => session?.close());
 const status = (page: Page) => page.$eval('#video-status', (s) => s.textContent ?? '');
 const note = (page: Page) => page.$eval('#video-note', (s) => s.textContent ?? '');
 const saveDisabled = (page: Page) => page.$eval('#save-video', (b) => (b as HTMLButtonElement).disabled);
+/** The video's one notice: its kind (the class it is shown with) and its text. */
+const videoNotice = (page: Page) =>
+  page.$eval('#notices li[data-key="video"]', (li) => [li.className, li.querySelector('.notice-text')?.textContent]);
 const frameCount = (page: Page) => page.evaluate(() => window.torusApp.debug.frameCount());
 
 /** Types into the size field as a user would: select what is there, type over it. */
@@ -319,6 +322,7 @@ describe('Save video', () => {
     expect(await waitForStatus(page, /^Recording frame (?:[3-9]|[1-9]\d+) of \d+/)).toMatch(/ of 864…$/);
     await page.click('#cancel-video');
     expect(await outcome(page)).toBe('Video cancelled; nothing was saved.');
+    expect(await videoNotice(page)).toEqual(['notice news', 'Video cancelled; nothing was saved.']);
     expect(await saveDisabled(page)).toBe(false);
     expect(await page.$eval('#video-size', (i) => (i as HTMLInputElement).disabled)).toBe(false);
     expect(downloads.listed().filter((name) => name.startsWith('torus-turn-64x64'))).toEqual([]);
@@ -353,9 +357,9 @@ describe('without an encoder', () => {
       },
     });
     await typeSize(app.page, '96x96');
-    expect(await pressSave(app.page)).toMatch(
-      /encodes none of VP9 \(WebM\), AV1 \(WebM\), H\.264 \(MP4\) at 96 × 96 at 30 fps/,
-    );
+    const said = await pressSave(app.page);
+    expect(said).toMatch(/encodes none of VP9 \(WebM\), AV1 \(WebM\), H\.264 \(MP4\) at 96 × 96 at 30 fps/);
+    expect(await videoNotice(app.page)).toEqual(['notice error', said]);
     expect(await saveDisabled(app.page)).toBe(false);
     assertNotBlank(await readCanvas(app.page));
     expect(app.problems).toEqual([]);

@@ -2,8 +2,8 @@
 // progress bar and Cancel. The size is a typed field under the one rule for typed values
 // (typed-field.ts): the note under the button follows it as it is typed, and Save waits for a
 // size it can use. The button says beforehand when there is no turn to record or no encoder; the
-// recording itself (video-recording.ts, the recorder, the muxer) loads on the first save. No GPU
-// calls here.
+// recording itself (recording.ts, the encoder, the muxer) loads on the first save. Its progress and
+// outcome reach the status line and `onEvent` as typed events. No GPU calls here.
 
 import type { AppEvents } from '../../app/app-events';
 import type { ImageSeries } from '../../app/offscreen-pictures';
@@ -11,6 +11,7 @@ import { planTurn, type TurnFrames } from './turn-frames';
 import type { SceneState } from '../../scene/state';
 import { TypedField } from '../../ui/typed-field';
 import { checkVideoSize, type VideoSizeValue } from './size';
+import { failed, type VideoEvent, type VideoListener } from './events';
 
 export interface VideoApp extends AppEvents {
   getState(): SceneState;
@@ -29,7 +30,7 @@ export interface VideoElements {
   readonly cancel: HTMLButtonElement;
   /** What the next video will be, or why there is none; describes the button. */
   readonly note: HTMLElement;
-  /** Progress and the outcome of the last video. */
+  /** Progress and the outcome of the last video, in words (hidden; the notices show them). */
   readonly status: HTMLElement;
 }
 
@@ -45,7 +46,8 @@ export function describeTurn(frames: TurnFrames, size?: VideoSizeValue): string 
   return `${turn}. ${what} also ${are} not back where ${they} started after one turn, so the loop jumps.`;
 }
 
-export function bindVideoControls(elements: VideoElements, app: VideoApp): void {
+/** Binds the controls; `onEvent` hears each event of a recording (the page shows them as notices). */
+export function bindVideoControls(elements: VideoElements, app: VideoApp, onEvent: VideoListener): void {
   const { size, fps, quality, format, save, progress, cancel, note, status } = elements;
   const encoderMissing = typeof VideoEncoder === 'undefined';
   let recording: AbortController | null = null;
@@ -75,16 +77,22 @@ export function bindVideoControls(elements: VideoElements, app: VideoApp): void 
     reflect();
   };
 
+  const report = (event: VideoEvent): void => {
+    status.textContent = event.message;
+    if (event.kind === 'progress') progress.value = event.done;
+    onEvent(event);
+  };
+
   const record = async (): Promise<void> => {
     const turn = plan();
     const typed = sizeField.checked;
     if (!turn.ok || !typed.ok) {
-      status.textContent = turn.ok ? 'The video size cannot be used.' : turn.reason;
+      report({ kind: 'failed', message: turn.ok ? 'The video size cannot be used.' : turn.reason });
       return;
     }
     const controller = new AbortController();
     setBusy(controller);
-    status.textContent = 'Preparing the video…';
+    report({ kind: 'progress', message: 'Preparing the video…', done: 0 });
     try {
       const { recordVideo } = await import('./recording');
       const choices = {
@@ -92,9 +100,9 @@ export function bindVideoControls(elements: VideoElements, app: VideoApp): void 
         quality: quality.value,
         format: format.value,
       };
-      await recordVideo(app.scene, turn.frames, choices, progress, status, controller.signal);
+      await recordVideo(app.scene, turn.frames, choices, report, controller.signal);
     } catch (error) {
-      status.textContent = `The video recorder could not be loaded: ${error instanceof Error ? error.message : String(error)}`;
+      report(failed('The video recorder could not be loaded', error));
     } finally {
       setBusy(null);
     }

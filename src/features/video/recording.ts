@@ -1,8 +1,9 @@
 // One press of "Save video": reads the size, records the turn with progress, saves the file and
-// says how it went, or why there is none. Loaded with the recorder on the first save, so that the
-// first frame's script stays as small as it was.
+// says how it went, or why there is none, as typed events. Loaded with the recorder on the first
+// save, so that the first frame's script stays as small as it was.
 
 import type { VideoFormatName, VideoQuality } from './codecs';
+import { failed, type VideoListener } from './events';
 import { VideoCancelled, recordTurn, type VideoSource } from './export';
 import type { TurnFrames } from './turn-frames';
 import { parseVideoSize } from './size';
@@ -17,18 +18,17 @@ export interface RecordingApp extends VideoSource {
   readonly maxImageSize: number;
 }
 
-/** Records one video as chosen; every outcome, cancelled or failed included, ends up in `status`. */
+/** Records one video as chosen; progress and every outcome, cancelled or failed included, go to `report`. */
 export async function recordVideo(
   app: RecordingApp,
   frames: TurnFrames,
   choices: VideoChoices,
-  progress: HTMLProgressElement,
-  status: HTMLElement,
+  report: VideoListener,
   signal: AbortSignal,
 ): Promise<void> {
   const size = parseVideoSize(choices.size, app.maxImageSize);
   if (!size.ok) {
-    status.textContent = size.reason;
+    report({ kind: 'failed', message: size.reason });
     return;
   }
   const started = performance.now();
@@ -39,26 +39,21 @@ export async function recordVideo(
     quality: choices.quality as VideoQuality,
     format: choices.format as VideoFormatName | 'auto',
   };
+  const onFrame = (done: number) =>
+    report({ kind: 'progress', message: `Recording frame ${done} of ${frames.count}…`, done: done / frames.count });
   try {
-    const video = await recordTurn(
-      app,
-      request,
-      frames,
-      (done) => {
-        progress.value = done / frames.count;
-        status.textContent = `Recording frame ${done} of ${frames.count}…`;
-      },
-      signal,
-    );
+    const video = await recordTurn(app, request, frames, onFrame, signal);
     download(video.file, video.fileName);
     const took = ((performance.now() - started) / 1000).toFixed(1);
     const kilobytes = Math.max(1, Math.round(video.file.size / 1024));
-    status.textContent = `Saved ${video.fileName}: ${video.format.label}, ${video.frames} frames, ${kilobytes} KB, in ${took} s.`;
+    const message = `Saved ${video.fileName}: ${video.format.label}, ${video.frames} frames, ${kilobytes} KB, in ${took} s.`;
+    report({ kind: 'saved', message });
   } catch (error) {
-    status.textContent =
+    report(
       error instanceof VideoCancelled
-        ? 'Video cancelled; nothing was saved.'
-        : `The video could not be made: ${error instanceof Error ? error.message : String(error)}`;
+        ? { kind: 'cancelled', message: 'Video cancelled; nothing was saved.' }
+        : failed('The video could not be made', error),
+    );
   }
 }
 
