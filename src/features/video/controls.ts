@@ -1,9 +1,8 @@
 // "Save video": one turn of the spin at the size, frame rate, quality and format chosen, with a
-// progress bar and Cancel. The size is a typed field under the one rule for typed values
-// (typed-field.ts): the note under the button follows it as it is typed, and Save waits for a
-// size it can use. The button says beforehand when there is no turn to record or no encoder; the
-// recording itself (recording.ts, the encoder, the muxer) loads on the first save. Its progress and
-// outcome reach the status line and `onEvent` as typed events. No GPU calls here.
+// progress bar and Cancel. The size is a typed field (typed-field.ts): the note under the button
+// follows it as it is typed, and says beforehand when there is no turn or no encoder. The recorder
+// (recording.ts, the encoder, the muxer) loads on the first save; its progress and outcome arrive
+// as typed events, for the status line and `onEvent`. No GPU calls here.
 
 import type { AppEvents } from '../../app/app-events';
 import type { ImageSeries } from '../../app/offscreen-pictures';
