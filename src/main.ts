@@ -2,7 +2,7 @@
 // starts the renderer. Only wiring lives here.
 
 import './style.css';
-import { loadInspector, loadVideo } from './app/feature-registry';
+import { loadEmbed, loadInspector, loadVideo } from './app/feature-registry';
 import { TorusApp } from './app/torus-app';
 import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
@@ -14,7 +14,14 @@ import { bindExport, fillExportSizes } from './ui/export-controls';
 import { showFatalError } from './ui/fatal-error';
 import { FocusOrigin } from './ui/focus-origin';
 import { FrameStats } from './ui/frame-stats';
-import { INSPECT_PARAM, fractionParams, parseFraction, type Fraction } from './scene/page-params';
+import {
+  EMBED_PARAM,
+  INSPECT_PARAM,
+  fractionParams,
+  parseEmbed,
+  parseFraction,
+  type Fraction,
+} from './scene/page-params';
 import { LazyInspectMode } from './ui/lazy-inspect-mode';
 import { bindImageInput } from './ui/image-input';
 import { pageShortcuts } from './ui/key-map';
@@ -25,7 +32,7 @@ import { Readout } from './ui/readout';
 import { buildSettingsPanel } from './ui/settings-panel';
 import { bindShortcuts, listShortcuts } from './ui/shortcuts';
 import { StateNotices, type WarningSource } from './ui/state-notices';
-import { addressWithoutIgnored, bindCopyLink, bindUrlSync } from './ui/url-sync';
+import { addressWithoutIgnored, bindCopyLink, bindUrlSync, EMBED_EXTRAS } from './ui/url-sync';
 
 function element<T extends Element>(selector: string): T {
   const found = document.querySelector<T>(selector);
@@ -33,8 +40,16 @@ function element<T extends Element>(selector: string): T {
   return found;
 }
 
+const asked = new URLSearchParams(window.location.search);
+// embed=1: the picture alone, for an iframe; the style sheet keeps the rest of the page out.
+const askedEmbed = asked.get(EMBED_PARAM);
+const embed = askedEmbed !== null && parseEmbed(askedEmbed);
+const embedded = embed === true;
+document.documentElement.classList.toggle('embed', embedded);
+
 const canvas = element<HTMLCanvasElement>('#view');
-bindStageClearance(element<HTMLElement>('#stage'), element<HTMLElement>('.viewport'), canvas);
+const stage = element<HTMLElement>('#stage');
+bindStageClearance(stage, element<HTMLElement>('.viewport'), canvas);
 const loading = element<HTMLElement>('#loading');
 const fatalPanel = element<HTMLElement>('#fatal');
 const notices = new Notices(element<HTMLElement>('#notices'), element<HTMLButtonElement>('#dismiss-notices'));
@@ -48,23 +63,26 @@ const parsed = parseQuery(window.location.search, defaults);
 for (const warning of parsed.warnings) console.warn(warning.message);
 
 const app = new TorusApp(canvas, parsed.state);
-const stateNotices = new StateNotices(notices, app);
+const stateNotices = new StateNotices(notices, app, embedded);
 app.on('notice', ({ message, about }) => (about ? stateNotices.about(message, about) : report(message)));
 let source: WarningSource = 'link';
 for (const warning of parsed.warnings) stateNotices.warn(warning, source);
 // The inspector's point (page state, not scene state): opened once the first frame is drawn.
 let inspectAt: Fraction | null = null;
 const ignored = [...parsed.warnings];
-const askedPoint = new URLSearchParams(window.location.search).get(INSPECT_PARAM);
+const ignore = (name: string, value: string, reason: string) => {
+  const warning = paramWarning(name, value, reason, null);
+  console.warn(warning.message);
+  stateNotices.warn(warning, 'link');
+  ignored.push(warning);
+};
+if (typeof embed === 'string') ignore(EMBED_PARAM, askedEmbed ?? '', `${embed}; showing the whole page`);
+// An embedded picture has no inspector.
+const askedPoint = embedded ? null : asked.get(INSPECT_PARAM);
 if (askedPoint !== null) {
   const point = parseFraction(askedPoint);
   if (point.ok) inspectAt = point.fraction;
-  else {
-    const warning = paramWarning(INSPECT_PARAM, askedPoint, `${point.reason}; the inspector stays closed`, null);
-    console.warn(warning.message);
-    stateNotices.warn(warning, 'link');
-    ignored.push(warning);
-  }
+  else ignore(INSPECT_PARAM, askedPoint, `${point.reason}; the inspector stays closed`);
 }
 // The address shows only what is used, so that a reload is clean.
 if (ignored.length > 0) {
@@ -157,7 +175,7 @@ bindOrbitControls(canvas, mover, app, report, {
   active: () => inspector.active,
   tap: (x, y) => inspector.tapAt(x, y),
 });
-const shortcuts = pageShortcuts(app, mover, inspector, notices);
+const shortcuts = pageShortcuts(app, mover, inspector, notices).filter((s) => !embedded || s.keys[0] !== 'i');
 bindShortcuts(shortcuts, canvas, new FocusOrigin(document), report);
 listShortcuts(element<HTMLElement>('#keys'), shortcuts);
 
@@ -171,7 +189,17 @@ const inspectorLink = {
   params: () => fractionParams(inspector.fraction ?? inspectAt),
   onChange: (listener: () => void) => inspector.subscribe(listener),
 };
-bindUrlSync(app, inspectorLink);
+bindUrlSync(app, embedded ? EMBED_EXTRAS : inspectorLink);
+if (embedded)
+  void loadEmbed()
+    .then((embedding) => embedding.showEmbedOverlay(app, stage, canvas, report))
+    .catch(report);
+element<HTMLButtonElement>('#copy-embed').addEventListener('click', () => {
+  const field = element<HTMLInputElement>('#embed-field');
+  void loadEmbed()
+    .then((embedding) => embedding.copyEmbedCode(app, field, notices))
+    .catch(report);
+});
 bindCopyLink(
   element<HTMLButtonElement>('#copy-link'),
   element<HTMLInputElement>('#link-field'),

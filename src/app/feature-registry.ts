@@ -4,4 +4,5 @@
 
 export const loadInspector = () => import('../features/inspector/index');
 export const loadVideo = () => import('../features/video/index');
+export const loadEmbed = () => import('../features/embed/index');
 export const loadDiagnostics = () => import('../features/diagnostics/index');

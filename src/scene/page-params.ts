@@ -1,14 +1,22 @@
 // Parameters of the page, outside the scene state: the inspector's place in a link, `inspect=fx,fy`,
-// fractions (0 to 1) of the canvas's width and height, read with the contract's rules (Number() of
-// the trimmed text). torusApp.state() leaves it out; Copy link and the address carry it while the
-// inspector is open. Converts between a fraction and the drawing-buffer pixel it falls in.
+// fractions (0 to 1) of the canvas's width and height, and `embed=1`, the picture alone for an
+// iframe; read with the contract's rules (Number() of the trimmed text). torusApp.state() leaves
+// them out; the address carries them, Copy link the inspector's while it is open. Converts between
+// a fraction and the drawing-buffer pixel it falls in.
 
 export type Fraction = readonly [fx: number, fy: number];
 
 export const INSPECT_PARAM = 'inspect';
+export const EMBED_PARAM = 'embed';
 
 /** Names the scene's parser leaves to the page: never warned about as unknown, never in state(). */
-export const PAGE_PARAM_NAMES: readonly string[] = [INSPECT_PARAM];
+export const PAGE_PARAM_NAMES: readonly string[] = [INSPECT_PARAM, EMBED_PARAM];
+
+/** `embed=`'s value: true for 1 (the picture alone), false for 0, a reason for anything else. */
+export function parseEmbed(text: string): boolean | string {
+  const value = text.trim() === '' ? Number.NaN : Number(text.trim());
+  return value === 1 || (value === 0 ? false : 'must be 1 (the picture alone, for an iframe) or 0');
+}
 
 /** Digits a link keeps: a step of 1e-4 is finer than half a pixel of a 4096-pixel side. */
 const DIGITS = 4;

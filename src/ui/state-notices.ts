@@ -3,7 +3,8 @@
 // the checkered pattern."), and a notice clears itself once its parameter changes, since it no
 // longer describes the picture. Two or more from the link fold into one notice ("5 values in this
 // link were ignored"), a line each under Show each. A value is quoted only when it is short plain
-// text; anything else is described, never echoed into the page.
+// text; anything else is described, never echoed into the page. An embedded picture names none
+// (the console still has each).
 
 import type { AppEvents } from '../app/app-events';
 import { PAGE_PARAM_NAMES } from '../scene/page-params';
@@ -77,9 +78,11 @@ export class StateNotices {
   private linkLines: LinkLine[] = [];
   private linkNotice: Notice | null = null;
 
+  /** `quiet` (an embedded picture): ignored values go to the console alone, never to a notice. */
   constructor(
     private readonly notices: Notices,
     private readonly app: NoticedApp,
+    private readonly quiet = false,
   ) {
     app.on('state', ({ state }) => this.follow(state));
   }
@@ -89,6 +92,7 @@ export class StateNotices {
    * change is in the state, one notice a parameter.
    */
   warn(warning: ParamWarning, source: WarningSource): void {
+    if (this.quiet) return;
     if (this.pending.length === 0) queueMicrotask(() => this.flush());
     this.pending.push([warning, source]);
   }

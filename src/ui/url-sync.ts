@@ -5,6 +5,7 @@
 // Page parameters beside the scene's (LinkExtras) ride along in both.
 
 import type { AppEvents } from '../app/app-events';
+import { EMBED_PARAM } from '../scene/page-params';
 import { formatQuery, PARAM_NAMES, parseQuery, type ParamWarning } from '../scene/params';
 import { BUILT_IN_PATTERNS, type SceneState } from '../scene/state';
 import type { NoticeAction, Notices } from './notices';
@@ -23,6 +24,9 @@ export interface LinkExtras {
 }
 
 export const NO_EXTRAS: LinkExtras = { params: () => ({}), onChange: () => undefined };
+
+/** An embedded picture's address keeps `embed=1`, so that a reload stays embedded. */
+export const EMBED_EXTRAS: LinkExtras = { params: () => ({ [EMBED_PARAM]: '1' }), onChange: () => undefined };
 
 /** The page an address is made for: `window.location`'s origin and path. */
 export interface PagePlace {

@@ -40,5 +40,5 @@ export const PARAMETER_NAMES: readonly string[] = [
   ...SWITCH_NAMES,
 ];
 
-/** Parameters of the page rather than the scene (the ray inspector's point): never in state(). */
-export const PAGE_NAMES: readonly string[] = ['inspect'];
+/** Parameters of the page rather than the scene (the ray inspector's point, embed): never in state(). */
+export const PAGE_NAMES: readonly string[] = ['inspect', 'embed'];

@@ -1,9 +1,18 @@
 // The inspector's `inspect=fx,fy`: what it accepts and refuses (named cases), a pixel's fraction
-// falls back in the same pixel at every size, and the link carries it as the other parameters are.
+// falls back in the same pixel at every size, and the link carries it as the other parameters are;
+// `embed=1`, read with the same rules, and left alone by the scene's parser.
 
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_STATE } from '../../../src/scene/state';
-import { formatFraction, fractionOf, fractionParams, parseFraction, pixelAt } from '../../../src/scene/page-params';
+import {
+  formatFraction,
+  fractionOf,
+  fractionParams,
+  parseEmbed,
+  parseFraction,
+  pixelAt,
+} from '../../../src/scene/page-params';
+import { parseQuery } from '../../../src/scene/params';
 import { stateLink } from '../../../src/ui/url-sync';
 
 describe('inspect=fx,fy', () => {
@@ -33,5 +42,22 @@ describe('inspect=fx,fy', () => {
     const scene = stateLink(page, paused);
     expect(stateLink(page, paused, fractionParams([0.5, 0.25]))).toBe(`${scene}&inspect=0.5%2C0.25`);
     expect(stateLink(page, paused, fractionParams(null))).toBe(scene);
+  });
+});
+
+describe('embed=1', () => {
+  it('takes 1 and 0 as numbers are read, and gives a reason for anything else', () => {
+    for (const on of ['1', ' 1 ', '1.0', '1e0']) expect(parseEmbed(on), on).toBe(true);
+    for (const off of ['0', ' 0', '-0', '0x0']) expect(parseEmbed(off), off).toBe(false);
+    for (const bad of ['', ' ', 'yes', 'true', '2', 'NaN', '1,1']) {
+      expect(parseEmbed(bad), bad).toMatch(/^must be 1 .* or 0$/);
+    }
+  });
+
+  it('is no scene parameter: the parser neither warns about it nor puts it in the state', () => {
+    const parsed = parseQuery('?embed=1&pattern=waves', DEFAULT_STATE);
+    expect(parsed.warnings).toEqual([]);
+    expect(parsed.state).toEqual(parseQuery('?pattern=waves', DEFAULT_STATE).state);
+    expect(parseQuery('?embed=banana', DEFAULT_STATE).warnings).toEqual([]);
   });
 });
