@@ -15,7 +15,7 @@ export const PAGE_PARAM_NAMES: readonly string[] = [INSPECT_PARAM, EMBED_PARAM];
 /** `embed=`'s value: true for 1 (the picture alone), false for 0, a reason for anything else. */
 export function parseEmbed(text: string): boolean | string {
   const value = text.trim() === '' ? Number.NaN : Number(text.trim());
-  return value === 1 || (value === 0 ? false : 'must be 1 (the picture alone, for an iframe) or 0');
+  return value === 1 || (value === 0 ? false : 'must be 1 or 0');
 }
 
 /** Digits a link keeps: a step of 1e-4 is finer than half a pixel of a 4096-pixel side. */

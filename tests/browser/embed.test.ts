@@ -374,7 +374,7 @@ describe('embed= with a value it cannot use', () => {
     const app = await openWith('embed=yes&animate=0&aa=0', { width: 640, height: 360, deviceScaleFactor: 0.5 });
     const { page } = app;
     expect(await shown(page, '.toolbar')).toBe(true);
-    await untilNotice(page, /embed "yes" was ignored: it must be 1/);
+    await untilNotice(page, /embed "yes" was ignored: it must be 1 or 0/);
     expect(await page.$('.embed-overlay')).toBeNull();
     expect(new URL(await page.evaluate(() => window.location.href)).searchParams.has('embed')).toBe(false);
     expect(app.problems).toEqual([]);

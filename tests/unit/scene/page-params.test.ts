@@ -50,7 +50,7 @@ describe('embed=1', () => {
     for (const on of ['1', ' 1 ', '1.0', '1e0']) expect(parseEmbed(on), on).toBe(true);
     for (const off of ['0', ' 0', '-0', '0x0']) expect(parseEmbed(off), off).toBe(false);
     for (const bad of ['', ' ', 'yes', 'true', '2', 'NaN', '1,1']) {
-      expect(parseEmbed(bad), bad).toMatch(/^must be 1 .* or 0$/);
+      expect(parseEmbed(bad), bad).toBe('must be 1 or 0');
     }
   });
 
