@@ -305,6 +305,20 @@ describe('Copy embed code, and its snippet in a host page', () => {
       if (name !== 'eye') expect(src.searchParams.get(name), name).toBe(value);
     }
     expect(`${src.origin}${src.pathname}`).toBe(session.server.url);
+    // Where the clipboard is refused, the snippet waits selected in a field of its own.
+    await page.evaluate(() =>
+      Object.defineProperty(navigator, 'clipboard', {
+        configurable: true,
+        value: { writeText: () => Promise.reject(new Error('refused')) },
+      }),
+    );
+    await page.click('#copy-embed');
+    await untilNotice(page, /Copy the embed code from the field below the button/);
+    const field = await page.$eval('#embed-field', (f) => {
+      const input = f as HTMLInputElement;
+      return { hidden: input.hidden, value: input.value, focused: document.activeElement === input };
+    });
+    expect(field).toEqual({ hidden: false, value: code, focused: true });
     expect(app.problems).toEqual([]);
     await page.close();
 
