@@ -48,7 +48,7 @@ export function showEmbedOverlay(
   const overlay = document.createElement('div');
   overlay.className = 'embed-overlay';
   overlay.setAttribute('role', 'group');
-  overlay.setAttribute('aria-label', 'Picture');
+  overlay.setAttribute('aria-label', 'Picture controls');
   overlay.append(play, texture, pattern, open);
   stage.append(overlay);
 
