@@ -2,7 +2,7 @@
 // starts the renderer. Only wiring lives here.
 
 import './style.css';
-import { loadInspector, loadVideo } from './app/feature-registry';
+import { loadInspector, loadStudyControls, loadVideo } from './app/feature-registry';
 import { TorusApp } from './app/torus-app';
 import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
@@ -209,6 +209,19 @@ const bindVideo = async (): Promise<void> => {
   );
 };
 void ready.then(bindVideo, () => undefined).catch(report);
+// The study controls (typed values, field of view, presets, time, fullscreen) too.
+const bindStudy = async (): Promise<void> =>
+  (await loadStudyControls()).bindStudyControls(
+    app,
+    {
+      fullscreen: element<HTMLButtonElement>('#fullscreen'),
+      fullscreenRoot: document.documentElement,
+      presets: element<HTMLElement>('#camera-presets'),
+      motion: element<HTMLElement>('#group-motion'),
+    },
+    report,
+  );
+void ready.then(bindStudy, () => undefined).catch(report);
 // The recorder keeps its own status line; the page shows it in the notice area.
 notices.mirror(element<HTMLElement>('#video-status'), 'video', (text) =>
   /^(Preparing|Recording)/.test(text) ? 'progress' : /^(Saved|Video cancelled)/.test(text) ? 'news' : 'error',

@@ -1,8 +1,11 @@
-// Animated time: seconds since the animation (re)started, and 0 while it is held still. Pausing
-// folds the pose into the state (see TorusApp), so time can always restart from 0.
+// Animated time: the clock counts seconds since the animation (re)started, 0 while it is held
+// still. Pausing or a new speed folds the pose into the state (see TorusApp) and the clock
+// restarts from 0, so `seconds()` is always the time since the state's pose; `time()` adds the
+// animated time folded in so far, the time the scrubber shows and sets.
 
 export class AnimationClock {
   private startedAt: number | null = null;
+  private folded = 0;
 
   constructor(private readonly now: () => number = () => performance.now()) {}
 
@@ -18,7 +21,30 @@ export class AnimationClock {
     this.startedAt = null;
   }
 
+  /** Seconds since the state's pose: what the frames animate by. */
   seconds(): number {
     return this.startedAt === null ? 0 : (this.now() - this.startedAt) / 1000;
+  }
+
+  /** The animated time at which the state's pose holds. */
+  get poseTime(): number {
+    return this.folded;
+  }
+
+  /** The animated time now: the pose's time plus the seconds since it. */
+  time(): number {
+    return this.folded + this.seconds();
+  }
+
+  /** The pose of this moment was folded into the state: stop, counting what ran in the time. */
+  fold(): void {
+    this.folded = this.time();
+    this.stop();
+  }
+
+  /** The state's pose now holds at animated time `seconds`; a running clock counts on from it. */
+  restartAt(seconds: number): void {
+    this.folded = seconds;
+    if (this.running) this.startedAt = this.now();
   }
 }

@@ -88,15 +88,33 @@ export class TorusApp implements AppEvents {
       // Pausing, or a new speed, keeps the pose of this moment: fold it in, then apply the
       // parameters on top (the clock restarts from it), so that nothing jumps.
       result = applyParams(this.foldPose(previous), entries);
-      this.clock.stop();
+      this.clock.fold();
     }
     for (const warning of result.warnings) this.warn(warning);
     await this.commit(this.validate(result.state, previous));
   }
 
-  /** Back to the default camera: the fitted view from the default direction. */
-  resetView(): Promise<void> {
-    return this.commit({ ...this.state, eye: DEFAULT_STATE.eye, target: DEFAULT_STATE.target, fov: DEFAULT_STATE.fov });
+  /** The animated time now, in seconds (the scrubber's). */
+  animatedTime(): number {
+    return this.clock.time();
+  }
+
+  /** The animated time at which the state's tilt, spin and light hold (its pose at time 0 is earlier). */
+  poseTime(): number {
+    return this.clock.poseTime;
+  }
+
+  /** Moves the animation to `seconds` of animated time; a playing animation goes on from there. */
+  setAnimatedTime(seconds: number): Promise<void> {
+    const next = foldPose(this.state, seconds - this.clock.poseTime);
+    this.clock.restartAt(seconds);
+    return this.commit(next);
+  }
+
+  /** Back to the default camera: the fitted view from the default direction (`keepFov`: at this field of view). */
+  resetView(options: { keepFov?: boolean } = {}): Promise<void> {
+    const fov = options.keepFov ? this.state.fov : DEFAULT_STATE.fov;
+    return this.commit({ ...this.state, eye: DEFAULT_STATE.eye, target: DEFAULT_STATE.target, fov });
   }
 
   /**

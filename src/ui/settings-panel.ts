@@ -20,7 +20,7 @@ export interface SettingsApp extends AppEvents {
   set(params: ParamValues): Promise<void>;
 }
 
-type Reflect = (state: SceneState) => void;
+export type Reflect = (state: SceneState) => void;
 type Report = (error: unknown) => void;
 
 const format = (setting: RangeSetting, value: number) =>
@@ -128,7 +128,8 @@ function choiceControl(setting: ChoiceSetting, app: SettingsApp, report: Report)
   ];
 }
 
-function control(setting: Setting, app: SettingsApp, report: Report): [HTMLElement, Reflect] {
+/** One control's row, and what makes it follow a state (controls built later use it too). */
+export function control(setting: Setting, app: SettingsApp, report: Report): [HTMLElement, Reflect] {
   const [row, reflect] =
     setting.kind === 'range'
       ? rangeControl(setting, app, report)
@@ -153,6 +154,7 @@ export function buildSettingsPanel(container: HTMLElement, app: SettingsApp, rep
   const reflections: Reflect[] = [];
   for (const group of SETTING_GROUPS) {
     const fieldset = document.createElement('fieldset');
+    fieldset.id = `group-${group.legend.toLowerCase()}`;
     const legend = document.createElement('legend');
     legend.textContent = group.legend;
     fieldset.append(legend);

@@ -1,8 +1,9 @@
 // The one rule for a value typed into a field: it is checked as it is typed (the field marked
 // aria-invalid, the reason and a valid suggestion under it at once, through aria-describedby),
 // applied on Enter or when the field loses focus if it is valid, and Esc puts back the last good
-// value. Whatever depends on it (a note, a Save button) follows every keystroke through
-// `onCheck`. An invalid value is never applied and never lost: it stays in the field to be fixed.
+// value; a value set elsewhere follows into the field unless it is being edited. Whatever depends
+// on it (a note, a Save button) follows every keystroke through `onCheck`. An invalid value is
+// never applied and never lost: it stays in the field to be fixed.
 
 /** What a field's text means: a value (and its text as the field should show it), or why not. */
 export type Checked<T> =
@@ -60,6 +61,21 @@ export class TypedField<T> {
   /** The last value applied (the one Esc puts back). */
   get value(): T {
     return this.good.value;
+  }
+
+  /** A value set elsewhere (a slider, the animation): shown, unless the field is being edited or holds a problem. */
+  follow(text: string): void {
+    if (document.activeElement === this.input || !this.current.ok) return;
+    const checked = this.rule.check(text);
+    if (!checked.ok) return;
+    this.good = checked;
+    this.input.value = checked.text;
+  }
+
+  /** Puts `text` in the field and commits it, as if typed and entered (the arrow keys' fine steps). */
+  enter(text: string): void {
+    this.input.value = text;
+    this.commit();
   }
 
   /** Calls `listener` with every check: each keystroke, a commit, a restore. */
