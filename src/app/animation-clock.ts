@@ -36,9 +36,9 @@ export class AnimationClock {
     return this.folded + this.seconds();
   }
 
-  /** The pose of this moment was folded into the state: stop, counting what ran in the time. */
-  fold(): void {
-    this.folded = this.time();
+  /** The pose `seconds` after the state's (this moment's) was folded into the state: stop, counting them in the time. */
+  fold(seconds = this.seconds()): void {
+    this.folded += seconds;
     this.stop();
   }
 

@@ -87,8 +87,9 @@ export class TorusApp implements AppEvents {
     if (this.clock.running && (!result.state.animate || speedsChanged(previous, result.state))) {
       // Pausing, or a new speed, keeps the pose of this moment: fold it in, then apply the
       // parameters on top (the clock restarts from it), so that nothing jumps.
-      result = applyParams(this.foldPose(previous), entries);
-      this.clock.fold();
+      const seconds = this.clock.seconds();
+      result = applyParams(foldPose(previous, seconds), entries);
+      this.clock.fold(seconds);
     }
     for (const warning of result.warnings) this.warn(warning);
     await this.commit(this.validate(result.state, previous));
