@@ -230,7 +230,12 @@ describe('phone, 390 × 844', () => {
     await waitForStudyControls(page);
     const toggle = await boxOf(page, '#settings-toggle');
     await page.touchscreen.tap(toggle.x + toggle.width / 2, toggle.y + toggle.height / 2);
-    await waitInPage(page, 'the settings panel to open', () => !document.querySelector<HTMLElement>('#panel')!.hidden, []);
+    await waitInPage(
+      page,
+      'the settings panel to open',
+      () => !document.querySelector<HTMLElement>('#panel')!.hidden,
+      [],
+    );
     await page.$eval('#setting-light-azimuth-value', (f) => f.scrollIntoView({ block: 'center' }));
     const field = await boxOf(page, '#setting-light-azimuth-value');
     expect(field.height).toBeGreaterThanOrEqual(43.5);
