@@ -40,3 +40,31 @@ describe('AnimationClock', () => {
     expect(clock.seconds()).toBe(0.5);
   });
 });
+
+describe('AnimationClock time', () => {
+  it('adds the seconds folded into the state to the seconds since', () => {
+    let now = 0;
+    const clock = new AnimationClock(() => now);
+    clock.start();
+    now = 2000;
+    expect(clock.time()).toBe(2);
+    clock.fold();
+    expect([clock.running, clock.seconds(), clock.poseTime, clock.time()]).toEqual([false, 0, 2, 2]);
+    clock.start();
+    now = 3500;
+    expect(clock.time()).toBe(3.5);
+  });
+
+  it('restarts at a time set, counting on from it while running', () => {
+    let now = 0;
+    const clock = new AnimationClock(() => now);
+    clock.restartAt(7.5);
+    expect([clock.running, clock.time()]).toEqual([false, 7.5]);
+    clock.start();
+    now = 1000;
+    clock.restartAt(3);
+    expect([clock.seconds(), clock.time()]).toEqual([0, 3]);
+    now = 2000;
+    expect(clock.time()).toBe(4);
+  });
+});
