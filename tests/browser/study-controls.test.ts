@@ -10,6 +10,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { fittedDistance } from '../../src/scene/camera';
 import { wrapDegrees } from '../../src/scene/state';
 import { appState, afterTwoFrames, BrowserSession, type AppPage } from './support/browser-session';
+import { readCanvas } from './support/images';
 import { DESKTOP, boxOf, phone, screenshotPage, torusBox } from './support/layout';
 import { waitForFrames, waitInPage } from './support/waits';
 
@@ -143,7 +144,15 @@ describe('desktop, 1280 × 800', () => {
   it('changes the picture with the field of view and keeps the fitted view fitted', async () => {
     const aspect = await canvasAspect(page);
     const wide = await torusBox(page);
+    const widePicture = await readCanvas(page);
     await typeInto(page, '#setting-fov-value', '20');
+    // The perspective changes: nearer parts shrink, farther ones grow.
+    const narrowPicture = await readCanvas(page);
+    let changed = 0;
+    for (let k = 0; k < widePicture.data.length; k += 4) {
+      if (Math.abs(widePicture.data[k]! - narrowPicture.data[k]!) > 8) changed++;
+    }
+    expect(changed / (widePicture.width * widePicture.height)).toBeGreaterThan(0.01);
     let state = await appState(page);
     expect(state.fov).toBe('20');
     expect(Math.hypot(...vector(state.eye))).toBeCloseTo(fittedDistance(1.4, 20, aspect), 9);

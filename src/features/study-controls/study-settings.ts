@@ -1,7 +1,8 @@
 // The sliders a maths tool adds to the panel: the field of view (degrees, logarithmic over the
 // contract's whole range, the fitted view kept: see scene/fitted-views.ts), and the pose at time 0,
 // the tilt and spin the animation starts from. The state's pose holds at the app's pose time, so
-// the pose at time 0 is that pose run back by the speeds.
+// the pose at time 0 is that pose run back by the speeds (a new speed keeps the picture of the
+// moment, and the pose at time 0 follows from it).
 
 import { eyeForFov } from '../../scene/fitted-views';
 import { wrapDegrees, type SceneState } from '../../scene/state';
