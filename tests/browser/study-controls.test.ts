@@ -195,6 +195,8 @@ describe('desktop, 1280 × 800', () => {
     let state = await appState(page);
     expect(Number(state.spin)).toBeCloseTo(140, 9);
     expect(await fieldValue(page, '#setting-spin-at-zero-value')).toBe('20');
+    // The address carries the pose of that time: opened, it shows the same picture at its time 0.
+    await waitInPage(page, 'the address to carry the pose', () => /[?&]spin=140(&|$)/.test(location.search), []);
     // The track spans one turn at 24°/s, 15 s: its middle is 7.5 s.
     const track = await boxOf(page, '#setting-time');
     await page.mouse.click(track.x + track.width / 2, track.y + track.height / 2);
@@ -218,6 +220,8 @@ describe('desktop, 1280 × 800', () => {
   });
 
   it('passes axe with the new controls shown', async () => {
+    await page.$eval('#camera-presets', (g) => g.scrollIntoView({ block: 'center' }));
+    await screenshotPage(page, 'study-camera-desktop');
     await page.$eval('#setting-time', (s) => s.scrollIntoView({ block: 'center' }));
     await screenshotPage(page, 'study-controls-desktop');
     expect(await axeViolations(page)).toEqual([]);
@@ -260,6 +264,14 @@ describe('phone, 390 × 844', () => {
     expect(new Set(tops).size, 'the toolbar stays two rows').toBe(2);
     await page.$eval('#setting-time', (s) => s.scrollIntoView({ block: 'center' }));
     await screenshotPage(page, 'study-controls-phone');
+    await page.$eval('#camera-presets', (g) => g.scrollIntoView({ block: 'center' }));
+    await screenshotPage(page, 'study-camera-phone');
+    const preset = await boxOf(page, '#view-top');
+    expect(preset.height).toBeGreaterThanOrEqual(43.5);
+    await page.touchscreen.tap(preset.x + preset.width / 2, preset.y + preset.height / 2);
+    await afterTwoFrames(page);
+    expect(vector((await appState(page)).eye)[1]).toBeGreaterThan(0);
+    expect(await page.$eval('#view-top', (b) => b.getAttribute('aria-pressed'))).toBe('true');
     expect(await axeViolations(page)).toEqual([]);
     expect(app.problems).toEqual([]);
     await page.close();
