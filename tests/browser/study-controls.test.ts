@@ -198,6 +198,7 @@ describe('desktop, 1280 × 800', () => {
     // The address carries the pose of that time: opened, it shows the same picture at its time 0.
     await waitInPage(page, 'the address to carry the pose', () => /[?&]spin=140(&|$)/.test(location.search), []);
     // The track spans one turn at 24°/s, 15 s: its middle is 7.5 s.
+    await page.$eval('#setting-time', (slider) => slider.scrollIntoView({ block: 'center' }));
     const track = await boxOf(page, '#setting-time');
     await page.mouse.click(track.x + track.width / 2, track.y + track.height / 2);
     await afterTwoFrames(page);
@@ -205,6 +206,10 @@ describe('desktop, 1280 × 800', () => {
     const dragged = Number(await fieldValue(page, '#setting-time-value'));
     expect(Math.abs(dragged - 7.5)).toBeLessThan(0.5);
     expect(Number(state.spin)).toBeCloseTo(wrapDegrees(20 + 24 * dragged), 0);
+    // The keyboard steps the track by a thousandth of the span, 15 ms: 0.36° of spin.
+    await page.keyboard.press('ArrowRight');
+    await afterTwoFrames(page);
+    expect(Number((await appState(page)).spin) - Number(state.spin)).toBeCloseTo(0.36, 1);
     // The pose at time 0 moves the whole animation: at this time the spin follows it.
     await typeInto(page, '#setting-spin-at-zero-value', '50');
     expect(Number((await appState(page)).spin)).toBeCloseTo(wrapDegrees(50 + 24 * dragged), 0);

@@ -65,8 +65,13 @@ export function bindStudyControls(app: StudyApp, elements: StudyElements, report
   const ranges = [...SETTING_GROUPS.flatMap((group) => group.settings), FOV_SETTING, ...pose];
   for (const setting of ranges) {
     if (setting.kind !== 'range') continue;
-    const reflect = typedSetting(setting, app, report);
-    if (reflect) reflections.push(reflect);
+    // A field that cannot be built leaves its slider as it was, and the others go on.
+    try {
+      const reflect = typedSetting(setting, app, report);
+      if (reflect) reflections.push(reflect);
+    } catch (error) {
+      report(error);
+    }
   }
   const reflectAll = (state: SceneState) => reflections.forEach((reflect) => reflect(state));
   app.on('state', ({ state }) => reflectAll(state));
