@@ -2,7 +2,7 @@
 // starts the renderer. Only wiring lives here.
 
 import './style.css';
-import { loadEmbed, loadInspector, loadVideo } from './app/feature-registry';
+import { loadEmbed, loadInspector, loadStudyControls, loadVideo } from './app/feature-registry';
 import { TorusApp } from './app/torus-app';
 import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
@@ -238,3 +238,16 @@ const bindVideo = async (): Promise<void> => {
   );
 };
 void ready.then(bindVideo, () => undefined).catch(report);
+// The study controls (typed values, field of view, presets, time, fullscreen) too.
+const bindStudy = async (): Promise<void> =>
+  (await loadStudyControls()).bindStudyControls(
+    app,
+    {
+      fullscreen: element<HTMLButtonElement>('#fullscreen'),
+      fullscreenRoot: document.documentElement,
+      presets: element<HTMLElement>('#camera-presets'),
+      motion: element<HTMLElement>('#group-motion'),
+    },
+    report,
+  );
+void ready.then(bindStudy, () => undefined).catch(report);
