@@ -6,7 +6,7 @@ import { loadEmbed, loadInspector, loadStudyControls, loadVideo } from './app/fe
 import { TorusApp } from './app/torus-app';
 import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
-import { paramWarning, parseQuery } from './scene/params';
+import { paramWarning, parseQuery, type ParamName, type ParamWarning } from './scene/params';
 import { DEFAULT_STATE } from './scene/state';
 import { bindGlideSwitch, CameraMover } from './ui/camera-mover';
 import { bindControls } from './ui/controls';
@@ -31,7 +31,7 @@ import { bindPanelToggle, bindStageClearance } from './ui/page-layout';
 import { Readout } from './ui/readout';
 import { buildSettingsPanel } from './ui/settings-panel';
 import { bindShortcuts, listShortcuts } from './ui/shortcuts';
-import { StateNotices, type WarningSource } from './ui/state-notices';
+import type { StateNotices, WarningSource } from './ui/state-notices';
 import { addressWithoutIgnored, bindCopyLink, bindUrlSync, EMBED_EXTRAS } from './ui/url-sync';
 
 function element<T extends Element>(selector: string): T {
@@ -63,7 +63,18 @@ const parsed = parseQuery(window.location.search, defaults);
 for (const warning of parsed.warnings) console.warn(warning.message);
 
 const app = new TorusApp(canvas, parsed.state);
-const stateNotices = new StateNotices(notices, app, embedded);
+// The notices about the state load with the first of them: most pages never show one.
+let stateNoticesLoad: Promise<StateNotices> | null = null;
+const noticeState = (call: (made: StateNotices) => void): void => {
+  stateNoticesLoad ??= import('./ui/state-notices').then(
+    ({ StateNotices }) => new StateNotices(notices, app, embedded),
+  );
+  stateNoticesLoad.then(call).catch(report);
+};
+const stateNotices = {
+  warn: (warning: ParamWarning, from: WarningSource) => noticeState((made) => made.warn(warning, from)),
+  about: (message: string, about: ParamName) => noticeState((made) => made.about(message, about)),
+};
 app.on('notice', ({ message, about }) => (about ? stateNotices.about(message, about) : report(message)));
 let source: WarningSource = 'link';
 for (const warning of parsed.warnings) stateNotices.warn(warning, source);
