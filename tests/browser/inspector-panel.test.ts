@@ -9,6 +9,8 @@ import { createRequire } from 'node:module';
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { appState, BrowserSession, type AppPage, type OpenOptions } from './support/browser-session';
+import { PNG } from 'pngjs';
+import { expectGolden } from './support/golden';
 import { DESKTOP, boxOf, phone, reachable, screenshotPage, torusBox, type Box } from './support/layout';
 import { waitInPage } from './support/waits';
 
@@ -124,6 +126,7 @@ describe('desktop, 1280 × 800', () => {
     expect(await page.$$eval('#inspect-plot .root', (list) => list.length)).toBeGreaterThanOrEqual(3);
     expect(await page.$eval('#inspect-marker', (m) => (m as HTMLElement).hidden)).toBe(false);
     await screenshotPage(page, 'inspector-desktop');
+    expect(await axeViolations(page), 'axe with the plot and its equations shown').toEqual([]);
   });
 
   it('copies inspect() of that pixel as JSON, with a notice', async () => {
@@ -192,6 +195,82 @@ describe('desktop, 1280 × 800', () => {
     expect(await page.$eval('.inspect-figure', (f) => (f as HTMLElement).hidden)).toBe(true);
     expect(await axeViolations(page)).toEqual([]);
     await page.click('#close-inspector');
+    expect(app.problems).toEqual([]);
+  });
+});
+
+const readout = (page: Page) => page.$eval('#inspect-readout', (p) => p.textContent ?? '');
+/** The t of the readout "t = …, F(t) = …". */
+const readT = async (page: Page) => Number((await readout(page)).replace(/−/g, '-').match(/^t = ([^,]+),/)?.[1]);
+
+/** The plot's SVG element as an image, at 1 pixel a CSS pixel. */
+async function plotImage(page: Page) {
+  const box = await boxOf(page, '#inspect-plot');
+  const png = PNG.sync.read(Buffer.from(await page.screenshot({ clip: { ...box, scale: 1 } })));
+  return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
+}
+
+/** At 20 radii the classic solver's roots are some 0.004 off (1e-3 of the chord): a gap on the plot. */
+const FAR_CLASSIC = 'animate=0&aa=0&size=160x120&eye=0,11,22&fov=8&solver=classic&inspect=0.38,0.26';
+
+describe('the plot, at 20 radii with the classic solver', () => {
+  let app: AppPage;
+  beforeAll(async () => {
+    app = await openWith(FAR_CLASSIC, { width: 1000, height: 800 });
+    await waitForInspection(app.page);
+  });
+  afterAll(async () => app?.page.close());
+
+  it('shows the classic roots’ error as a gap, sets the equations as MathML, and matches its golden', async () => {
+    const { page } = app;
+    expect(await summary(page)).toMatch(/the ray hits the torus/);
+    expect(await page.$eval('input[value="roots"]', (r) => r.checked)).toBe(true);
+    expect(await page.$$eval('#inspect-plot .zero', (list) => list.length), 'a panel for each tube crossed').toBe(2);
+    const stems = await page.$$eval('#inspect-plot .stem', (list) =>
+      list.map((line) => ({ kind: line.classList[1], x: line.getBoundingClientRect().x })),
+    );
+    const classic = stems.filter((m) => m.kind === 'classic');
+    expect(classic.length).toBe(2);
+    for (const m of classic) {
+      const gap = Math.min(...stems.filter((n) => n.kind === 'reference').map((n) => Math.abs(n.x - m.x)));
+      expect(gap, 'CSS pixels between a classic root and its reference').toBeGreaterThanOrEqual(2);
+    }
+    expect(await page.$$eval('#inspect-equations math', (list) => list.length)).toBe(2);
+    expect(await page.$eval('#inspect-equations', (e) => e.textContent)).toMatch(/F\(t\)=t4−/);
+    await page.$eval('#inspector', (s) => s.scrollIntoView({ block: 'start' }));
+    await screenshotPage(page, 'inspector-plot-page');
+    expectGolden('inspector-plot', await plotImage(page));
+  });
+
+  it('reads out t and F(t) under the pointer and the arrow keys, and toggles its zoom', async () => {
+    const { page } = app;
+    const eye = (await appState(page)).eye;
+    const plot = await boxOf(page, '#inspect-plot');
+    const inFirstPanel = plot.y + 60 * (plot.width / 320);
+    await page.mouse.move(plot.x + plot.width * 0.3, inFirstPanel);
+    const left = await readT(page);
+    await page.mouse.move(plot.x + plot.width * 0.8, inFirstPanel);
+    const right = await readT(page);
+    expect(right).toBeGreaterThan(left);
+    expect(await readout(page)).toMatch(/^t = [\d.]+, F\(t\) = /);
+    await page.mouse.click(plot.x + plot.width * 0.5, inFirstPanel);
+    expect(await page.evaluate(() => document.activeElement?.id)).toBe('inspect-plot');
+    await page.keyboard.press('Home');
+    const start = await readT(page);
+    for (let k = 0; k < 5; k++) await page.keyboard.press('ArrowRight');
+    expect(await readT(page)).toBeGreaterThan(start);
+    await page.keyboard.press('End');
+    expect(await readT(page), 'End goes on to the last panel').toBeGreaterThan(right + 0.5);
+    expect(await page.$eval('#inspect-plot', (s) => s.getAttribute('aria-valuetext'))).toBe(await readout(page));
+    expect((await appState(page)).eye, 'arrows on the plot leave the camera').toBe(eye);
+    await page.click('input[value="ray"]');
+    expect(await page.$eval('#inspect-plot', (s) => s.textContent)).toMatch(/compressed scale/);
+    expect(await page.$eval('#inspect-plot-scale', (s) => s.textContent)).toMatch(/^The whole ray/);
+    expect(await page.$$eval('#inspect-plot .zero', (list) => list.length)).toBe(1);
+    await page.click('input[value="roots"]');
+    expect(await page.$$eval('#inspect-plot .zero', (list) => list.length)).toBe(2);
+    expect(await page.$eval('#inspect-eye', (s) => s.textContent)).toMatch(/off the plot, [\d.]+ to its left/);
+    expect(await axeViolations(page)).toEqual([]);
     expect(app.problems).toEqual([]);
   });
 });

@@ -186,7 +186,7 @@ export class InspectMode {
     try {
       const inspection = await this.app.scene.inspect(x, y);
       if (request !== this.latest || !this.on) return;
-      this.panel.render(inspection, [width, height]);
+      this.panel.render(inspection, [width, height], this.app.getState().minorRadius);
       this.elements.section.setAttribute('aria-busy', 'false');
     } catch (error) {
       if (request === this.latest) this.elements.section.setAttribute('aria-busy', 'false');

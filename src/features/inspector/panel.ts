@@ -4,13 +4,9 @@
 // It only renders what it is given; the mode (src/ui/inspect-mode.ts) decides what and when.
 
 import type { RayInspection } from './inspection';
-import { PLOT_HEIGHT, PLOT_WIDTH, quarticPlot, type RootKind } from './plot';
-import { cssColour, detailRows, formatNumber, rootWords, summaryWords } from './words';
+import { PlotView, type PlotElements } from './plot-view';
+import { cssColour, detailRows, rootWords, summaryWords } from './words';
 import type { Notices } from '../../ui/notices';
-
-const SVG = 'http://www.w3.org/2000/svg';
-/** Room under the plot for the distance labels. */
-const LABEL_ROOM = 18;
 
 export interface InspectorElements {
   readonly section: HTMLElement;
@@ -22,38 +18,32 @@ export interface InspectorElements {
   readonly json: HTMLTextAreaElement;
 }
 
-function svg<K extends keyof SVGElementTagNameMap>(name: K, attributes: Record<string, string | number>) {
-  const element = document.createElementNS(SVG, name);
-  for (const [key, value] of Object.entries(attributes)) element.setAttribute(key, String(value));
-  return element;
-}
-
-/** A root marker of each list: a circle, a triangle, a cross (shape and colour both differ). */
-function marker(kind: RootKind, x: number, y: number): SVGElement {
-  if (kind === 'robust') return svg('circle', { class: 'root robust', cx: x, cy: y, r: 3.5 });
-  if (kind === 'classic') {
-    return svg('path', { class: 'root classic', d: `M${x} ${y - 4} L${x + 4} ${y + 3} L${x - 4} ${y + 3} Z` });
-  }
-  return svg('path', {
-    class: 'root reference',
-    d: `M${x - 4} ${y - 4} L${x + 4} ${y + 4} M${x + 4} ${y - 4} L${x - 4} ${y + 4}`,
-  });
-}
-
-function label(text: string, x: number, y: number, anchor: 'start' | 'middle' | 'end'): SVGTextElement {
-  const element = svg('text', { x, y, 'text-anchor': anchor });
-  element.textContent = text;
-  return element;
+/** The plot's own controls and lines, found in the inspector's section. */
+function plotElements(section: HTMLElement, plot: SVGSVGElement): PlotElements {
+  const find = (selector: string) => {
+    const element = section.querySelector<HTMLElement>(selector);
+    if (!element) throw new Error(`The page has no ${selector} in the inspector.`);
+    return element;
+  };
+  return {
+    plot,
+    zoom: Array.from(section.querySelectorAll<HTMLInputElement>('input[name="inspect-zoom"]')),
+    readout: find('#inspect-readout'),
+    eye: find('#inspect-eye'),
+    scale: find('#inspect-plot-scale'),
+    equations: find('#inspect-equations'),
+  };
 }
 
 export class InspectorPanel {
   private shown: RayInspection | null = null;
+  private readonly plot: PlotView;
 
   constructor(
     private readonly elements: InspectorElements,
     private readonly notices: Notices,
   ) {
-    elements.plot.setAttribute('viewBox', `0 0 ${PLOT_WIDTH} ${PLOT_HEIGHT + LABEL_ROOM}`);
+    this.plot = new PlotView(plotElements(elements.section, elements.plot));
     elements.copy.addEventListener('click', () => void this.copy());
   }
 
@@ -64,18 +54,17 @@ export class InspectorPanel {
       'Click or tap a point of the picture, or focus the picture, move the crosshair with the arrow keys and press Enter.';
     this.elements.roots.replaceChildren();
     this.elements.details.replaceChildren();
-    this.elements.plot.replaceChildren();
-    this.elements.plot.parentElement?.setAttribute('hidden', '');
+    this.plot.show(null);
     this.elements.copy.disabled = true;
     this.elements.json.hidden = true;
   }
 
-  /** Shows `inspection` of a `size` picture. */
-  render(inspection: RayInspection, size: readonly [number, number]): void {
+  /** Shows `inspection` of a `size` picture of a torus with tube radius `minorRadius`. */
+  render(inspection: RayInspection, size: readonly [number, number], minorRadius: number): void {
     this.shown = inspection;
     const { summary, roots, details, copy, json } = this.elements;
     summary.textContent = summaryWords(inspection, size);
-    this.drawPlot(inspection);
+    this.plot.show({ quartic: inspection.quartic, roots: inspection.roots, hit: inspection.t, minorRadius });
     roots.replaceChildren(
       ...rootWords(inspection.roots, inspection.rootTolerance).map((text) => {
         const item = document.createElement('li');
@@ -103,41 +92,6 @@ export class InspectorPanel {
     details.replaceChildren(list);
     copy.disabled = false;
     json.hidden = true;
-  }
-
-  private drawPlot(inspection: RayInspection): void {
-    const { plot } = this.elements;
-    const figure = plot.parentElement;
-    const drawn = quarticPlot(inspection.quartic, inspection.roots, inspection.t);
-    if (!drawn) {
-      plot.replaceChildren();
-      figure?.setAttribute('hidden', '');
-      return;
-    }
-    figure?.removeAttribute('hidden');
-    const title = svg('title', {});
-    title.textContent = `F(t) along the ray, from ${formatNumber(drawn.range[0], 4)} to ${formatNumber(drawn.range[1], 4)} from the eye, on a signed log scale; roots cross the middle line.`;
-    const parts: SVGElement[] = [
-      title,
-      svg('line', { class: 'axis', x1: 0, y1: drawn.zeroY, x2: PLOT_WIDTH, y2: drawn.zeroY }),
-      svg('path', { class: 'curve', d: drawn.path }),
-    ];
-    const bottom = PLOT_HEIGHT + LABEL_ROOM - 4;
-    if (drawn.eyeX !== null) {
-      parts.push(svg('line', { class: 'eye', x1: drawn.eyeX, y1: 0, x2: drawn.eyeX, y2: PLOT_HEIGHT }));
-    }
-    if (drawn.hitX !== null) {
-      parts.push(svg('line', { class: 'hit', x1: drawn.hitX, y1: 0, x2: drawn.hitX, y2: PLOT_HEIGHT }));
-      parts.push(label('hit', drawn.hitX + 3, 11, 'start'));
-    }
-    for (const m of drawn.markers) parts.push(marker(m.kind, m.x, m.y));
-    const near = drawn.eyeX !== null ? 'eye' : 'near end';
-    if (drawn.eyeX !== null) parts.push(label('eye', drawn.eyeX + 3, PLOT_HEIGHT - 4, 'start'));
-    parts.push(
-      label(`${formatNumber(drawn.range[0], 4)}${drawn.eyeX === null ? ` (${near})` : ''}`, 1, bottom, 'start'),
-    );
-    parts.push(label(formatNumber(drawn.range[1], 4), PLOT_WIDTH - 1, bottom, 'end'));
-    plot.replaceChildren(...parts);
   }
 
   /** Copies the inspection as JSON; where the clipboard is refused, shows it selected instead. */

@@ -1,10 +1,13 @@
-// The ray inspector's plot of F along the ray, as plain numbers for an SVG: F(t) = t⁴ + A t² + B t
-// + C (the R = 1 frame, float64) sampled over the ray's chord inside the bounding sphere, drawn on
-// a sign-keeping log scale so that every root is a zero crossing however large F grows between
-// them. The horizontal axis is the world distance from the eye, d = (t - tMin)·R; y grows downwards
-// (SVG), with F = 0 on the middle line.
+// The ray inspector's plot of F along the ray, as plain numbers for an SVG. F is the torus's
+// implicit function at the point eye + t·direction, t the world distance from the eye:
+// F(t) = R⁴·f(t/R + tMin), f the depressed quartic of the R = 1 frame (float64), so F is monic in
+// t. Two zooms: "roots", one linear panel per cluster of roots, ROOT_WINDOW of the chord either
+// side, and "ray", the chord inside the bounding sphere on a compressed (signed log) F axis.
+// Panels stack downwards; y grows downwards (SVG).
 
 import { quarticAt, type QuarticCoefficients } from './depressed-quartic';
+import { decadeTicks, linearTicks, type Tick } from './plot-ticks';
+import { rootWindows, type RootLists } from './root-windows';
 
 export interface QuarticAlongRay {
   readonly coefficients: QuarticCoefficients;
@@ -16,6 +19,8 @@ export interface QuarticAlongRay {
 }
 
 export type RootKind = 'robust' | 'classic' | 'reference';
+export type PlotZoom = 'roots' | 'ray';
+export type { RootLists };
 
 export interface PlotMarker {
   readonly kind: RootKind;
@@ -25,41 +30,60 @@ export interface PlotMarker {
   readonly y: number;
 }
 
-export interface QuarticPlot {
-  /** An SVG path through the samples, in plot coordinates. */
-  readonly path: string;
-  /** The line F = 0. */
-  readonly zeroY: number;
-  /** The world distances at the left and right edges. */
-  readonly range: readonly [number, number];
-  readonly markers: readonly PlotMarker[];
-  /** Where the eye is (null when the chord lies wholly ahead of it: the near end is the left edge). */
-  readonly eyeX: number | null;
-  readonly hitX: number | null;
-  /** The scale s of sign(F)·log10(1 + |F|/s). */
-  readonly scale: number;
+export interface PlacedTick extends Tick {
+  /** Its x (on the t axis) or y (on the F axis) in the SVG. */
+  readonly at: number;
 }
 
-export const PLOT_WIDTH = 300;
-export const PLOT_HEIGHT = 140;
-/** Room kept at the top and bottom of the plot for the markers. */
-const PLOT_PAD = 14;
-export const PLOT_SAMPLES = 240;
-/** Markers of the three root lists sit at different heights, so that equal roots stay visible. */
-const MARKER_OFFSET: Record<RootKind, number> = { robust: -7, reference: 0, classic: 7 };
+export interface PlotPanel {
+  /** The panel's top edge in the SVG. */
+  readonly top: number;
+  /** The world distances at the left and right edges of the plotting area. */
+  readonly range: readonly [number, number];
+  /** The F axis is sign(F)·log10(1 + |F|/scale) (the whole ray), else F itself. */
+  readonly compressed: boolean;
+  readonly scale: number;
+  /** The axis values (F, or its compressed value) at the bottom and top of the area. */
+  readonly axis: readonly [number, number];
+  readonly path: string;
+  readonly zeroY: number;
+  readonly xTicks: readonly PlacedTick[];
+  readonly yTicks: readonly PlacedTick[];
+  readonly markers: readonly PlotMarker[];
+  readonly eyeX: number | null;
+  readonly hitX: number | null;
+}
+
+export interface QuarticPlot {
+  /** The zoom drawn: "roots" falls back to "ray" where no root lies in the chord. */
+  readonly zoom: PlotZoom;
+  readonly panels: readonly PlotPanel[];
+  readonly height: number;
+  /** The chord in world distances from the eye. */
+  readonly chord: readonly [number, number];
+}
+
+export const PLOT_WIDTH = 320;
+/** The plotting area of a panel: x from PLOT_LEFT to PLOT_RIGHT, y from AREA_TOP to AREA_BOTTOM. */
+export const PLOT_LEFT = 46;
+export const PLOT_RIGHT = PLOT_WIDTH - 8;
+export const AREA_TOP = 18;
+export const AREA_BOTTOM = 104;
+/** A panel: a header line for its root values, the area, a line of t labels. */
+export const PANEL_HEIGHT = 122;
+const SAMPLES = { ray: 240, roots: 120 } as const;
+/** Markers of the three lists sit at different heights, so that equal roots stay visible. */
+const MARKER_OFFSET: Record<RootKind, number> = { robust: -10, reference: 0, classic: 10 };
 
 /**
- * The sign-keeping log scale g(F) = sign(F)·log10(1 + |F|/s): odd, increasing, 0 only at F = 0, and
- * about F/(s·ln 10) for |F| ≪ s, so a root stays a crossing and large values stay on the page.
+ * g(F) = sign(F)·log10(1 + |F|/s): odd, increasing, 0 only at F = 0, and about F/(s·ln 10) for
+ * |F| ≪ s, so a root stays a crossing and large values stay on the page.
  */
 export function signedLog(value: number, scale: number): number {
   return Math.sign(value) * Math.log10(1 + Math.abs(value) / scale);
 }
 
-/**
- * The local magnitude s for a set of samples: a hundredth of their median |F|, so that the bulk of
- * the curve spans two decades or so and the values near a root still show their sign. Never 0.
- */
+/** The compressed axis's s: a hundredth of the median |F| of the samples, never 0. */
 export function localScale(values: readonly number[]): number {
   const sorted = values
     .map(Math.abs)
@@ -69,50 +93,111 @@ export function localScale(values: readonly number[]): number {
   return Math.max(median / 100, Number.MIN_VALUE);
 }
 
-/** The parameters t where F is sampled: evenly over the span, and at each root itself. */
-export function sampleParameters(span: readonly [number, number], roots: readonly number[], count = PLOT_SAMPLES) {
-  const [lo, hi] = span;
+/** F at world distance d from the eye: R⁴·f(d/R + tMin), accurate however far away the eye is. */
+export function worldQuartic({ coefficients, tMin, majorRadius: R }: QuarticAlongRay): (d: number) => number {
+  return (d) => R ** 4 * quarticAt(d / R + tMin, coefficients);
+}
+
+/** The distances where F is sampled: evenly over [lo, hi], and at each root inside it. */
+export function sampleDistances(range: readonly [number, number], roots: readonly number[], count: number): number[] {
+  const [lo, hi] = range;
   const even = Array.from({ length: count + 1 }, (_, k) => lo + ((hi - lo) * k) / count);
-  return [...even, ...roots.filter((t) => t > lo && t < hi)].sort((a, b) => a - b);
+  return [...even, ...roots.filter((d) => d > lo && d < hi)].sort((a, b) => a - b);
+}
+
+/** The x of world distance d in a panel, and back. */
+export function panelX(panel: Pick<PlotPanel, 'range'>, d: number): number {
+  const [lo, hi] = panel.range;
+  return PLOT_LEFT + ((d - lo) / (hi - lo)) * (PLOT_RIGHT - PLOT_LEFT);
+}
+export function panelDistance(panel: Pick<PlotPanel, 'range'>, x: number): number {
+  const [lo, hi] = panel.range;
+  return lo + ((x - PLOT_LEFT) / (PLOT_RIGHT - PLOT_LEFT)) * (hi - lo);
+}
+
+/** The y of the value F in a panel (clamped to its area). */
+export function panelY(panel: Pick<PlotPanel, 'top' | 'compressed' | 'scale' | 'axis'>, f: number): number {
+  const g = panel.compressed ? signedLog(f, panel.scale) : f;
+  const [bottom, top] = panel.axis;
+  const y = panel.top + AREA_BOTTOM - ((g - bottom) / (top - bottom)) * (AREA_BOTTOM - AREA_TOP);
+  return Math.min(panel.top + AREA_BOTTOM, Math.max(panel.top + AREA_TOP, y));
+}
+
+const round = (v: number) => Math.round(v * 100) / 100;
+
+/** The axis range for values g: from 0 or below to 0 or above, a little wider than the values. */
+function axisOf(values: readonly number[], compressed: boolean): [number, number] {
+  const finite = values.filter(Number.isFinite);
+  if (compressed) {
+    const top = Math.max(...finite.map(Math.abs), 1e-12) * 1.08;
+    return [-top, top];
+  }
+  const lo = Math.min(0, ...finite);
+  const hi = Math.max(0, ...finite);
+  const pad = (hi - lo) * 0.08 || 1;
+  return [lo - pad, hi + pad];
+}
+
+function panelOf(
+  quartic: QuarticAlongRay,
+  roots: RootLists,
+  hit: number | null,
+  range: readonly [number, number],
+  compressed: boolean,
+  top: number,
+): PlotPanel {
+  const F = worldQuartic(quartic);
+  const ds = sampleDistances(range, roots.reference, compressed ? SAMPLES.ray : SAMPLES.roots);
+  const values = ds.map(F);
+  const scale = localScale(values);
+  const axis = axisOf(
+    values.map((f) => (compressed ? signedLog(f, scale) : f)),
+    compressed,
+  );
+  const frame = { top, compressed, scale, axis, range };
+  const path = ds.map(
+    (d, k) => `${k === 0 ? 'M' : 'L'}${round(panelX(frame, d))} ${round(panelY(frame, values[k] ?? 0))}`,
+  );
+  const zeroY = round(panelY(frame, 0));
+  const within = (d: number) => d >= range[0] && d <= range[1];
+  const markers = (Object.keys(MARKER_OFFSET) as RootKind[]).flatMap((kind) =>
+    roots[kind]
+      .filter(within)
+      .map((distance) => ({ kind, distance, x: round(panelX(frame, distance)), y: zeroY + MARKER_OFFSET[kind] })),
+  );
+  const xTicks = linearTicks(range[0], range[1], 4).map((t) => ({ ...t, at: round(panelX(frame, t.value)) }));
+  const yTicks = (compressed ? decadeTicks(scale, axis[1], 2) : linearTicks(axis[0], axis[1], 3)).map((t) => ({
+    ...t,
+    at: round(panelY(frame, t.value)),
+  }));
+  return {
+    ...frame,
+    path: path.join(' '),
+    zeroY,
+    xTicks,
+    yTicks,
+    markers,
+    eyeX: within(0) ? round(panelX(frame, 0)) : null,
+    hitX: hit !== null && within(hit) ? round(panelX(frame, hit)) : null,
+  };
 }
 
 /**
- * The plot of F over the chord, with each list's roots (world distances from the eye) marked and
- * the hit at `hitDistance`. Null when the ray misses the bounding sphere (no chord to plot).
+ * The plot of F at `zoom`, with each list's roots (world distances from the eye) marked and the
+ * hit at `hit`. Null when the ray misses the bounding sphere (no chord to plot).
  */
 export function quarticPlot(
   quartic: QuarticAlongRay,
-  roots: Readonly<Record<RootKind, readonly number[]>>,
-  hitDistance: number | null,
+  roots: RootLists,
+  hit: number | null,
+  zoom: PlotZoom = 'roots',
 ): QuarticPlot | null {
-  const { coefficients, tMin, span, majorRadius: R } = quartic;
+  const { span, tMin, majorRadius: R } = quartic;
   if (!(span[1] > span[0])) return null;
-  const toT = (distance: number) => distance / R + tMin;
-  const toDistance = (t: number) => (t - tMin) * R;
-  const ts = sampleParameters(span, roots.reference.map(toT));
-  const values = ts.map((t) => quarticAt(t, coefficients));
-  const scale = localScale(values);
-  const scaled = values.map((f) => signedLog(f, scale));
-  const top = Math.max(...scaled.map(Math.abs), 1e-12);
-  const zeroY = PLOT_HEIGHT / 2;
-  const yOf = (g: number) => zeroY - (g / top) * (zeroY - PLOT_PAD);
-  const xOfT = (t: number) => ((t - span[0]) / (span[1] - span[0])) * PLOT_WIDTH;
-  const round = (v: number) => Math.round(v * 100) / 100;
-  const path = ts.map((t, k) => `${k === 0 ? 'M' : 'L'}${round(xOfT(t))} ${round(yOf(scaled[k] ?? 0))}`).join(' ');
-  const within = (t: number) => t >= span[0] && t <= span[1];
-  const markers = (Object.keys(MARKER_OFFSET) as RootKind[]).flatMap((kind) =>
-    roots[kind]
-      .filter((distance) => within(toT(distance)))
-      .map((distance) => ({ kind, distance, x: round(xOfT(toT(distance))), y: zeroY + MARKER_OFFSET[kind] })),
-  );
-  const hit = hitDistance === null ? null : toT(hitDistance);
-  return {
-    path,
-    zeroY,
-    range: [toDistance(span[0]), toDistance(span[1])],
-    markers,
-    eyeX: within(tMin) ? round(xOfT(tMin)) : null,
-    hitX: hit !== null && within(hit) ? round(xOfT(hit)) : null,
-    scale,
-  };
+  const chord = [(span[0] - tMin) * R, (span[1] - tMin) * R] as const;
+  const windows = zoom === 'roots' ? rootWindows(roots, chord) : [];
+  const shown: PlotZoom = windows.length > 0 ? 'roots' : 'ray';
+  const ranges = shown === 'roots' ? windows : [chord];
+  const panels = ranges.map((range, k) => panelOf(quartic, roots, hit, range, shown === 'ray', k * PANEL_HEIGHT));
+  return { zoom: shown, panels, height: panels.length * PANEL_HEIGHT, chord };
 }
