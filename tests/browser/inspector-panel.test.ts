@@ -10,7 +10,7 @@ import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { appState, BrowserSession, type AppPage, type OpenOptions } from './support/browser-session';
 import { PNG } from 'pngjs';
-import { expectGolden } from './support/golden';
+import { expectGolden, saveScreenshot } from './support/golden';
 import { DESKTOP, boxOf, phone, reachable, screenshotPage, torusBox, type Box } from './support/layout';
 import { waitInPage } from './support/waits';
 
@@ -259,6 +259,7 @@ describe('the plot, at 20 radii with the classic solver', () => {
     const start = await readT(page);
     for (let k = 0; k < 5; k++) await page.keyboard.press('ArrowRight');
     expect(await readT(page)).toBeGreaterThan(start);
+    saveScreenshot('inspector-plot-cursor', await plotImage(page));
     await page.keyboard.press('End');
     expect(await readT(page), 'End goes on to the last panel').toBeGreaterThan(right + 0.5);
     expect(await page.$eval('#inspect-plot', (s) => s.getAttribute('aria-valuetext'))).toBe(await readout(page));
@@ -267,6 +268,7 @@ describe('the plot, at 20 radii with the classic solver', () => {
     expect(await page.$eval('#inspect-plot', (s) => s.textContent)).toMatch(/compressed scale/);
     expect(await page.$eval('#inspect-plot-scale', (s) => s.textContent)).toMatch(/^The whole ray/);
     expect(await page.$$eval('#inspect-plot .zero', (list) => list.length)).toBe(1);
+    saveScreenshot('inspector-plot-ray', await plotImage(page));
     await page.click('input[value="roots"]');
     expect(await page.$$eval('#inspect-plot .zero', (list) => list.length)).toBe(2);
     expect(await page.$eval('#inspect-eye', (s) => s.textContent)).toMatch(/off the plot, [\d.]+ to its left/);

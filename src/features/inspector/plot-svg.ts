@@ -74,9 +74,11 @@ export function drawPanel(panel: PlotPanel, zoom: PlotZoom, index: number): SVGE
   for (const tick of panel.xTicks) {
     parts.push(svg('line', { class: 'grid', x1: tick.at, y1: top, x2: tick.at, y2: bottom }));
     parts.push(svg('line', { class: 'axis', x1: tick.at, y1: bottom, x2: tick.at, y2: bottom + 3 }));
-    parts.push(label(tick.label, tick.at, bottom + 13, 'middle'));
+    // Kept inside the SVG at its right edge.
+    const atEdge = tick.at > PLOT_RIGHT - 12;
+    parts.push(label(tick.label, atEdge ? PLOT_RIGHT + 6 : tick.at, bottom + 13, atEdge ? 'end' : 'middle'));
   }
-  parts.push(label('t', PLOT_LEFT - 5, bottom + 13, 'end'));
+  parts.push(label('t', PLOT_RIGHT + 2, bottom + 3, 'start'));
   parts.push(
     svg('path', { class: 'axis', d: `M${PLOT_LEFT} ${top} L${PLOT_LEFT} ${bottom} L${PLOT_RIGHT} ${bottom}` }),
     svg('line', { class: 'zero', x1: PLOT_LEFT, y1: panel.zeroY, x2: PLOT_RIGHT, y2: panel.zeroY }),
@@ -101,7 +103,10 @@ export function drawPanel(panel: PlotPanel, zoom: PlotZoom, index: number): SVGE
     let free = -Infinity;
     for (const m of panel.markers.filter((n) => n.kind === 'reference')) {
       if (m.x < free) continue;
-      parts.push(label(formatNumber(m.distance, 5), m.x, Math.min(bottom - 3, panel.zeroY + 22), 'middle', 'value'));
+      // Beside its line, not on it: to the right, or to the left near the right edge.
+      const right = m.x < PLOT_RIGHT - 40;
+      const y = Math.min(bottom - 3, panel.zeroY + 22);
+      parts.push(label(formatNumber(m.distance, 5), m.x + (right ? 4 : -4), y, right ? 'start' : 'end', 'value'));
       free = m.x + 44;
     }
   }

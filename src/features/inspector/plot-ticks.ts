@@ -75,3 +75,16 @@ export function decadeTicks(scale: number, top: number, most = 3): Tick[] {
   }
   return ticks.sort((a, b) => a.value - b.value);
 }
+
+/**
+ * The ticks whose labels do not run into each other: each at least `gap` from every one kept
+ * before it, zero kept first and then the largest values, so that the axis's reach stays written.
+ */
+export function spacedTicks<T extends Tick & { readonly at: number }>(ticks: readonly T[], gap: number): T[] {
+  const byPriority = [...ticks].sort((a, b) =>
+    a.value === 0 ? -1 : b.value === 0 ? 1 : Math.abs(b.value) - Math.abs(a.value),
+  );
+  const kept: T[] = [];
+  for (const tick of byPriority) if (kept.every((k) => Math.abs(k.at - tick.at) >= gap)) kept.push(tick);
+  return kept.sort((a, b) => a.value - b.value);
+}

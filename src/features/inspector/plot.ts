@@ -6,7 +6,7 @@
 // Panels stack downwards; y grows downwards (SVG).
 
 import { quarticAt, type QuarticCoefficients } from './depressed-quartic';
-import { decadeTicks, linearTicks, type Tick } from './plot-ticks';
+import { decadeTicks, linearTicks, spacedTicks, type Tick } from './plot-ticks';
 import { rootWindows, type RootLists } from './root-windows';
 
 export interface QuarticAlongRay {
@@ -71,6 +71,8 @@ export const AREA_TOP = 18;
 export const AREA_BOTTOM = 104;
 /** A panel: a header line for its root values, the area, a line of t labels. */
 export const PANEL_HEIGHT = 122;
+/** The least room between two labels of the F axis, in the SVG's units (10 px text). */
+const TICK_GAP = 12;
 const SAMPLES = { ray: 240, roots: 120 } as const;
 /** Markers of the three lists sit at different heights, so that equal roots stay visible. */
 const MARKER_OFFSET: Record<RootKind, number> = { robust: -10, reference: 0, classic: 10 };
@@ -166,10 +168,13 @@ function panelOf(
       .map((distance) => ({ kind, distance, x: round(panelX(frame, distance)), y: zeroY + MARKER_OFFSET[kind] })),
   );
   const xTicks = linearTicks(range[0], range[1], 4).map((t) => ({ ...t, at: round(panelX(frame, t.value)) }));
-  const yTicks = (compressed ? decadeTicks(scale, axis[1], 2) : linearTicks(axis[0], axis[1], 3)).map((t) => ({
-    ...t,
-    at: round(panelY(frame, t.value)),
-  }));
+  const yTicks = spacedTicks(
+    (compressed ? decadeTicks(scale, axis[1], 2) : linearTicks(axis[0], axis[1], 3)).map((t) => ({
+      ...t,
+      at: round(panelY(frame, t.value)),
+    })),
+    TICK_GAP,
+  );
   return {
     ...frame,
     path: path.join(' '),

@@ -2,7 +2,13 @@
 // whenever it is in range, no float noise in the labels; and the compressed axis's powers of ten.
 
 import { describe, expect, it } from 'vitest';
-import { decadeTicks, linearTicks, powerOfTen, tickStep } from '../../../../src/features/inspector/plot-ticks';
+import {
+  decadeTicks,
+  linearTicks,
+  powerOfTen,
+  spacedTicks,
+  tickStep,
+} from '../../../../src/features/inspector/plot-ticks';
 import { seededRandom } from '../../../support/random';
 
 const isOneTwoFive = (step: number) => {
@@ -75,5 +81,13 @@ describe('the compressed axis', () => {
   it('writes powers of ten with superscripts', () => {
     expect(powerOfTen(3)).toBe('10³');
     expect(powerOfTen(-12)).toBe('10⁻¹²');
+  });
+});
+
+describe('ticks kept apart', () => {
+  it('keep zero and the largest values, each label clear of the others', () => {
+    const at = (value: number, y: number) => ({ value, label: String(value), at: y });
+    const kept = spacedTicks([at(-100, 90), at(-1, 58), at(0, 52), at(1, 46), at(100, 10)], 12);
+    expect(kept.map((t) => t.value)).toEqual([-100, 0, 100]);
   });
 });

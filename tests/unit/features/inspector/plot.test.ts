@@ -20,6 +20,7 @@ import {
   type PlotZoom,
 } from '../../../../src/features/inspector/plot';
 import { ROOT_WINDOW, rootWindows } from '../../../../src/features/inspector/root-windows';
+import { eyeWords, offPlotWords, scaleWords } from '../../../../src/features/inspector/plot-words';
 import { seededRandom } from '../../../support/random';
 
 /** The plot's points as [x, y] pairs, read back from its path. */
@@ -201,5 +202,29 @@ describe('the roots zoom', () => {
       }
     }
     expect(gaps).toBeGreaterThan(100);
+  });
+});
+
+describe('the plot in words', () => {
+  it('says which scale is drawn, where the eye is and which roots are off the plot', () => {
+    const { quartic, reference } = rayOf([1, 2, 6], 20, 20);
+    expect(reference.length).toBeGreaterThan(0);
+    const roots = { robust: reference, classic: [...reference, 500], reference };
+    const zoomed = quarticPlot(quartic, roots, reference[0] ?? null, 'roots');
+    const whole = quarticPlot(quartic, roots, reference[0] ?? null, 'ray');
+    if (!zoomed || !whole) throw new Error('the ray meets the sphere');
+    expect(scaleWords(zoomed, 'roots')).toMatch(/^Linear scales/);
+    expect(scaleWords(whole, 'ray')).toMatch(/compressed scale/);
+    expect(eyeWords(whole)).toMatch(/^The eye, at t = 0, is off the plot, [\d.]+ to its left\.$/);
+    expect(offPlotWords(whole, roots)).toBe('Roots off the plot: ▲ 500.');
+    // The roots zoom shows every root, far ones in panels of their own.
+    expect(offPlotWords(zoomed, roots)).toBe('');
+    const inside = quarticPlot(
+      rayOf([0.5, 0.2, 0.6], 32, 24).quartic,
+      { robust: [], classic: [], reference: [] },
+      null,
+    );
+    if (!inside) throw new Error('the eye is inside the sphere');
+    expect(eyeWords(inside)).toBe('The eye, at t = 0, is the dashed line.');
   });
 });
