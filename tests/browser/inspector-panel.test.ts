@@ -4,6 +4,8 @@
 // DOM overlay that never reaches pixels(); Copy JSON gives inspect()'s own data; inspect=fx,fy
 // opens the panel, links carry it while open, a bad value is a notice; the animation pauses while
 // the panel is open; axe finds nothing with the panel open, and the phone keeps the picture on top.
+// The plot: the pointer, a tap and the arrow keys read out t and F(t), Zoom to roots / Whole ray
+// toggles, a classic root's error at 20 radii is a gap of 2 px or more, and it matches its golden.
 
 import { createRequire } from 'node:module';
 import type { Page } from 'puppeteer-core';
@@ -362,6 +364,9 @@ describe('phone, 390 × 844', () => {
     expect(await page.evaluate(() => document.documentElement.scrollHeight)).toBeLessThanOrEqual(844);
     await page.$eval('#inspector', (s) => s.scrollIntoView({ block: 'start' }));
     await screenshotPage(page, 'inspector-phone');
+    const plot = await boxOf(page, '#inspect-plot');
+    await tapAt(plot.x + plot.width * 0.6, plot.y + plot.height * 0.25);
+    expect(await readout(page), 'a tap on the plot reads it out').toMatch(/^t = [\d.]+, F\(t\) = /);
     expect(await reachable(page, '#inspector-heading')).toBe(true);
     expect(await reachable(page, '#inspect')).toBe(true);
     await page.$eval('#copy-inspection', (b) => b.scrollIntoView({ block: 'center' }));
