@@ -1,7 +1,8 @@
 // The ray inspector's section of the settings panel: a region headed "Ray inspector" that shows one
 // inspection (a summary line read out politely, the plot of F along the ray with the three root
 // lists marked, the roots in words, the details of a hit or why it misses) and copies it as JSON.
-// It only renders what it is given; the mode (src/ui/inspect-mode.ts) decides what and when.
+// It only renders what it is given (the plot through plot-view.ts); the mode (mode.ts) decides
+// what and when.
 
 import type { RayInspection } from './inspection';
 import { PlotView, type PlotElements } from './plot-view';
