@@ -19,11 +19,13 @@ export function tickStep(lo: number, hi: number, target: number): number {
 /** Decimals that write every multiple of `step` exactly (0 for steps of 1 and more). */
 const decimalsOf = (step: number) => Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
 
-/** A number as an axis writes it: fixed decimals, a real minus sign, exponents for extremes. */
+/** A number as an axis writes it: fixed decimals, a real minus sign, a power of ten for extremes. */
 export function tickLabel(value: number, step: number): string {
   const big = Math.abs(value) >= 1e6 || (step < 1e-4 && Math.abs(value) < 1e-3 && value !== 0);
-  const text = big ? value.toExponential(2) : value.toFixed(Math.min(decimalsOf(step), 12));
-  return text.replace(/-/g, '−');
+  if (value === 0 && step < 1e-4) return '0';
+  if (!big) return value.toFixed(Math.min(decimalsOf(step), 12)).replace(/-/g, '−');
+  const [mantissa = '0', exponent = '0'] = value.toExponential(2).split('e');
+  return `${String(Number(mantissa)).replace(/-/g, '−')}×${powerOfTen(Number(exponent))}`;
 }
 
 /**

@@ -56,7 +56,7 @@ describe('linear ticks', () => {
     expect(linearTicks(24.531, 24.699).map((t) => t.label)).toEqual(['24.55', '24.60', '24.65']);
     expect(linearTicks(-0.23, 0.26, 4).map((t) => t.label)).toEqual(['−0.2', '0.0', '0.2']);
     expect(linearTicks(2503.71, 2503.89, 4).map((t) => t.label)).toEqual(['2503.75', '2503.80', '2503.85']);
-    expect(linearTicks(0, 3e6, 3).map((t) => t.label)).toEqual(['0', '1.00e+6', '2.00e+6', '3.00e+6']);
+    expect(linearTicks(0, 3e6, 3).map((t) => t.label)).toEqual(['0', '1×10⁶', '2×10⁶', '3×10⁶']);
   });
 });
 
@@ -81,6 +81,7 @@ describe('the compressed axis', () => {
   it('writes powers of ten with superscripts', () => {
     expect(powerOfTen(3)).toBe('10³');
     expect(powerOfTen(-12)).toBe('10⁻¹²');
+    expect(linearTicks(-2.5e-7, 2.5e-7, 2).map((t) => t.label)).toEqual(['−2×10⁻⁷', '0', '2×10⁻⁷']);
   });
 });
 
