@@ -2,8 +2,8 @@ import { defineConfig } from 'vitest/config';
 
 // Two projects: fast unit tests of the maths and host logic, and browser tests that drive the
 // production build in headless Chromium, two files at a time: a browser test spends much of its
-// time waiting on the page, the GPU process or a browser's start, which the other file's drawing
-// fills. After a run, each browser file's time is printed against its budget in docs/testing.md.
+// time waiting on the page or the GPU process, which the other file's drawing fills. The browser
+// files share one Chromium (tests/support/shared-browser.ts). After a run, each browser file's time is printed against its budget in docs/testing.md.
 export default defineConfig({
   test: {
     reporters: ['default', './tests/support/budget-reporter.ts'],
@@ -23,6 +23,9 @@ export default defineConfig({
           include: ['tests/browser/**/*.test.ts'],
           environment: 'node',
           maxWorkers: 2,
+          // One Chromium and one server for the run; each file works in a browser context of its own.
+          globalSetup: ['./tests/support/shared-browser.ts'],
+          setupFiles: ['./tests/browser/support/after-each.ts'],
           sequence: { groupOrder: 1 },
           testTimeout: 300_000,
           hookTimeout: 300_000,

@@ -7,6 +7,7 @@
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { appState, BrowserSession, type AppPage } from './support/browser-session';
+import { denyDownloads } from './support/downloads';
 import { waitInPage } from './support/waits';
 import {
   DESKTOP,
@@ -23,8 +24,7 @@ import {
 let session: BrowserSession;
 beforeAll(async () => {
   session = await BrowserSession.start();
-  const client = await session.browser.target().createCDPSession();
-  await client.send('Browser.setDownloadBehavior', { behavior: 'deny' });
+  await denyDownloads(session.context);
 });
 afterAll(async () => session?.close());
 
@@ -273,7 +273,7 @@ describe('while loading', () => {
   it('shows menus with a choice in them and no heading without content', async () => {
     let release: () => void = () => undefined;
     const held = new Promise<void>((resolve) => (release = resolve));
-    const page = await session.browser.newPage();
+    const page = await session.context.newPage();
     await page.setViewport({ width: 1280, height: 800 });
     await page.setRequestInterception(true);
     page.on('request', (request) => {

@@ -17,9 +17,7 @@ const VIEWPORT = { width: 1000, height: 700 };
 beforeAll(async () => {
   session = await BrowserSession.start();
   const origin = new URL(session.url()).origin;
-  await session.browser
-    .defaultBrowserContext()
-    .overridePermissions(origin, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
+  await session.context.overridePermissions(origin, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
   app = await session.open('size=320x240', VIEWPORT);
 });
 afterAll(async () => session?.close());
@@ -131,7 +129,7 @@ describe('Copy link', () => {
 
 describe('Save PNG', () => {
   beforeAll(async () => {
-    downloads = await followDownloads(session.browser, resolve(OUTPUT_DIR, 'downloads'));
+    downloads = await followDownloads(session.context, resolve(OUTPUT_DIR, 'downloads'));
   });
 
   it('saves the canvas-size picture, identical to the canvas', async () => {

@@ -20,7 +20,7 @@ const LONG_WAIT = { timeout: 240_000, polling: 100 };
 
 beforeAll(async () => {
   session = await BrowserSession.start();
-  downloads = await followDownloads(session.browser, resolve(OUTPUT_DIR, 'video-downloads'));
+  downloads = await followDownloads(session.context, resolve(OUTPUT_DIR, 'video-downloads'));
 });
 afterAll(async () => session?.close());
 

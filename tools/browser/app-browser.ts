@@ -1,9 +1,11 @@
 // The app's production build in headless Chromium: a static server on 127.0.0.1 (WebGPU needs a
-// secure context: about:blank and file:// have no navigator.gpu) and one browser, opening pages of
-// the app. Page errors and console errors not asked for are collected as problems; the browser
-// tests fail on any, the benchmark prints them.
+// secure context: about:blank and file:// have no navigator.gpu) and a browser, opening pages of
+// the app in one browser context. Either both are its own (`start`), or it joins a browser and a
+// server that outlive it (`connect`) in a fresh context, whose pages, storage and permissions no
+// one else sees. Page errors and console errors not asked for are collected as problems; the
+// browser tests fail on any, the benchmark prints them.
 
-import type { Browser, Page } from 'puppeteer-core';
+import puppeteer, { type Browser, type BrowserContext, type Page } from 'puppeteer-core';
 import { launchChromium } from './chromium';
 import { startStaticServer, type StaticServer } from './static-server';
 
@@ -27,24 +29,47 @@ export interface OpenOptions {
   readonly beforeNavigation?: (page: Page) => Promise<void>;
 }
 
-export class AppBrowser {
-  protected constructor(
-    readonly browser: Browser,
-    readonly server: StaticServer,
-  ) {}
+/** A browser and a server this object owns (closed with it), or ones it joined (left running). */
+export interface BrowserParts {
+  readonly browser: Browser;
+  readonly server: StaticServer;
+  readonly context: BrowserContext;
+  readonly owned: boolean;
+}
 
-  /** The server and a browser, with WebGPU unless `webgpu` is false. */
-  static async start(options: { webgpu?: boolean } = {}): Promise<AppBrowser> {
-    const [server, browser] = await AppBrowser.launch(options);
-    return new AppBrowser(browser, server);
+export class AppBrowser {
+  readonly browser: Browser;
+  readonly server: StaticServer;
+  /** Where this object opens its pages: the browser's default context when it owns the browser. */
+  readonly context: BrowserContext;
+  private readonly owned: boolean;
+
+  protected constructor(parts: BrowserParts) {
+    this.browser = parts.browser;
+    this.server = parts.server;
+    this.context = parts.context;
+    this.owned = parts.owned;
   }
 
-  protected static async launch(options: { webgpu?: boolean }): Promise<[StaticServer, Browser]> {
+  /** A server and a browser of its own, with WebGPU unless `webgpu` is false. */
+  static async start(options: { webgpu?: boolean } = {}): Promise<AppBrowser> {
+    return new AppBrowser(await AppBrowser.launch(options));
+  }
+
+  protected static async launch(options: { webgpu?: boolean }): Promise<BrowserParts> {
     const server = await startStaticServer();
     const browser = await launchChromium(options);
     // No warm-up page: the app retries a GPU process that answers late (src/gpu/gpu-context.ts),
     // and fresh launches opening the app first started cleanly (docs/reliability.md).
-    return [server, browser];
+    return { server, browser, context: browser.defaultBrowserContext(), owned: true };
+  }
+
+  /** Joins the browser at `endpoint` in a fresh context, serving from `serverUrl`; neither is closed with it. */
+  protected static async join(endpoint: string, serverUrl: string): Promise<BrowserParts> {
+    const browser = await puppeteer.connect({ browserWSEndpoint: endpoint, protocolTimeout: 300_000 });
+    const context = await browser.createBrowserContext();
+    const server: StaticServer = { url: serverUrl, close: () => Promise.resolve() };
+    return { server, browser, context, owned: false };
   }
 
   url(query = ''): string {
@@ -52,7 +77,7 @@ export class AppBrowser {
   }
 
   async open(query = '', options: OpenOptions = {}): Promise<AppPage> {
-    const page = await this.browser.newPage();
+    const page = await this.context.newPage();
     page.setDefaultTimeout(120_000);
     await page.setViewport({
       width: options.width ?? 800,
@@ -80,9 +105,15 @@ export class AppBrowser {
     return { page, problems, expectConsole: (pattern) => expected.push(pattern) };
   }
 
+  /** Closes what it owns; a joined browser only loses this object's context and connection. */
   async close(): Promise<void> {
-    await this.browser.close();
-    await this.server.close();
+    if (this.owned) {
+      await this.browser.close();
+      await this.server.close();
+      return;
+    }
+    await this.context.close();
+    await this.browser.disconnect();
   }
 
   /** Told the drawing-buffer size of each page that became ready. */

@@ -24,7 +24,7 @@ export interface DecodedVideo {
 const bundle = resolve(ROOT_DIR, 'node_modules/mediabunny/dist/bundles/mediabunny.min.mjs');
 
 export async function decodeVideo(session: BrowserSession, bytes: Uint8Array, wanted: number[]): Promise<DecodedVideo> {
-  const page = await session.browser.newPage();
+  const page = await session.context.newPage();
   try {
     await page.goto(`${session.server.url}favicon.svg`);
     const result = await page.evaluate(
