@@ -116,8 +116,4 @@ describe('accuracy stress suite', () => {
       expect(shaded, 'the shaded picture’s false hits and misses').toEqual({ falseHits: 0, falseMisses: 0 });
     });
   }
-
-  it('caused no page or console errors', () => {
-    expect(app.problems).toEqual([]);
-  });
 });

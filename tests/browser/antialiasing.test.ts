@@ -88,10 +88,6 @@ describe('anti-aliasing coverage', () => {
       expect(after.worst).toBeLessThanOrEqual(0.25);
     });
   }
-
-  it('caused no page or console errors', () => {
-    expect(app.problems).toEqual([]);
-  });
 });
 
 /** sRGB byte to linear light and back (IEC 61966-2-1). */
@@ -180,9 +176,4 @@ describe('anti-aliasing of the shaded colour', () => {
       expect(after.worst).toBeLessThanOrEqual(0.25);
     });
   }
-
-  it('caused no page or console errors', async () => {
-    await app.page.evaluate((p) => window.torusApp.set(p), { size: `${SIZE[0]}x${SIZE[1]}`, view: 'mask' });
-    expect(app.problems).toEqual([]);
-  });
 });

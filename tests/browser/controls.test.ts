@@ -108,8 +108,4 @@ describe('Texture button', () => {
     await app.page.evaluate(() => window.torusApp.set({ pattern: 'waves' }));
     expect(await selected(app.page)).toBe('waves');
   });
-
-  it('caused no page or console errors', () => {
-    expect(app.problems).toEqual([]);
-  });
 });

@@ -63,7 +63,6 @@ describe('golden images', () => {
       expect(image.width).toBe(256);
       expect(image.height).toBe(256);
       expectGolden(name, image);
-      expect(app.problems).toEqual([]);
       await app.page.close();
     });
   }

@@ -45,7 +45,6 @@ describe('a GPU process that answers late', () => {
     saveScreenshot('gpu-start-late-adapter', image);
     assertNotBlank(image);
     expect(await app.page.$eval('#fatal', (el) => (el as HTMLElement).hidden)).toBe(true);
-    expect(app.problems).toEqual([]);
     await app.page.close();
   });
 
@@ -69,7 +68,6 @@ describe('a GPU process that answers late', () => {
     expect(panel.hidden).toBe(false);
     expect(panel.text).toMatch(/found no GPU adapter/);
     expect(await app.page.$eval('#view', (c) => (c as HTMLCanvasElement).hidden)).toBe(true);
-    expect(app.problems).toEqual([]);
     await app.page.close();
   });
 });

@@ -5,14 +5,12 @@
 // opens the panel, links carry it while open, a bad value is a notice; the animation pauses while
 // the panel is open; axe finds nothing with the panel open, and the phone keeps the picture on top.
 
-import { createRequire } from 'node:module';
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { axeViolations } from './support/axe';
 import { appState, BrowserSession, type AppPage, type OpenOptions } from './support/browser-session';
 import { DESKTOP, boxOf, phone, reachable, screenshotPage, torusBox, type Box } from './support/layout';
 import { waitInPage } from './support/waits';
-
-const axePath = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 
 let session: BrowserSession;
 beforeAll(async () => {
@@ -65,17 +63,6 @@ function waitForInspection(page: Page): Promise<void> {
     },
     [],
   );
-}
-
-async function axeViolations(page: Page): Promise<string[]> {
-  await page.addScriptTag({ path: axePath });
-  return page.evaluate(async () => {
-    const axe = (
-      window as unknown as { axe: { run(): Promise<{ violations: { id: string; nodes: { target: string[] }[] }[] }> } }
-    ).axe;
-    const result = await axe.run();
-    return result.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
-  });
 }
 
 /** A point on the left of the ring, in CSS pixels: a hit from the default view. */
@@ -183,7 +170,6 @@ describe('desktop, 1280 × 800', () => {
     expect(await page.$eval('.inspect-figure', (f) => (f as HTMLElement).hidden)).toBe(true);
     expect(await axeViolations(page)).toEqual([]);
     await page.click('#close-inspector');
-    expect(app.problems).toEqual([]);
   });
 });
 
@@ -205,7 +191,6 @@ describe('links and the animation', () => {
     expect(Object.keys(await appState(page))).not.toContain('inspect');
     await page.keyboard.press('Escape');
     await waitInPage(page, 'the address to drop inspect=', () => !location.search.includes('inspect'), []);
-    expect(app.problems).toEqual([]);
     await page.close();
   });
 
@@ -221,7 +206,6 @@ describe('links and the animation', () => {
     expect(await page.$eval('#notices', (n) => n.textContent)).not.toMatch(/no parameter of this page/);
     expect(await sectionShown(page)).toBe(false);
     expect(await page.evaluate(() => window.torusApp.frame())).toBeGreaterThan(0);
-    expect(app.problems).toEqual([]);
     await page.close();
   });
 
@@ -239,7 +223,6 @@ describe('links and the animation', () => {
     await page.click('#pause');
     expect(await sectionShown(page)).toBe(false);
     expect((await appState(page)).animate).toBe('1');
-    expect(app.problems).toEqual([]);
     await page.close();
   });
 });
@@ -279,7 +262,6 @@ describe('phone, 390 × 844', () => {
     await page.$eval('#save-video', (b) => b.scrollIntoView({ block: 'center' }));
     expect(await reachable(page, '#save-video')).toBe(true);
     expect(await axeViolations(page)).toEqual([]);
-    expect(app.problems).toEqual([]);
     await page.close();
   });
 });

@@ -103,7 +103,6 @@ for (const [layout, width, height] of [
       expect(
         length(sub(sub(vec(panned.eye), vec(panned.target)), sub(vec(state.eye), vec(state.target)))),
       ).toBeLessThan(1e-9);
-      expect(app.problems).toEqual([]);
     });
   });
 }

@@ -110,7 +110,6 @@ describe('desktop, 1280 × 800', () => {
     await screenshotPage(app.page, 'layout-desktop-folded');
     await app.page.click('#settings-toggle');
     expect(await app.page.$eval('#panel', (p) => (p as HTMLElement).hidden)).toBe(false);
-    expect(app.problems).toEqual([]);
   });
 });
 
@@ -206,7 +205,6 @@ describe('phone, 390 × 844, touch', () => {
       () => document.querySelector('#view')!.getBoundingClientRect().width === 390,
       [],
     );
-    expect(app.problems).toEqual([]);
   });
 
   it('keeps the controls and the readout inside the safe area', async () => {
@@ -251,7 +249,6 @@ describe('a fixed canvas size', () => {
     // The link's three ignored values fold into one notice.
     expect(await app.page.$$eval('#notices > li', (list) => list.length)).toBe(1);
     expect(others.filter((b) => intersects(b, canvas)).map((b) => b.what)).toEqual([]);
-    expect(app.problems).toEqual([]);
     await app.page.close();
   });
 

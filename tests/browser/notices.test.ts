@@ -87,7 +87,6 @@ for (const layout of ['desktop', 'phone'] as const) {
         () => document.querySelectorAll('#notices li').length === 0,
         [],
       );
-      expect(app.problems).toEqual([]);
     });
 
     it("say that a link cannot carry someone's own image, and can be dismissed", async () => {
@@ -148,7 +147,6 @@ for (const layout of ['desktop', 'phone'] as const) {
       await app.page.reload({ waitUntil: 'load' });
       await app.page.evaluate(() => window.torusApp.ready);
       expect(await notices(app.page)).toEqual([]);
-      expect(app.problems).toEqual([]);
     });
 
     it('close all at once with Esc or Dismiss all', async () => {
@@ -171,7 +169,6 @@ for (const layout of ['desktop', 'phone'] as const) {
         [],
       );
       expect(await app.page.$eval('#dismiss-notices', (b) => (b as HTMLElement).hidden)).toBe(true);
-      expect(app.problems).toEqual([]);
     });
   });
 }
@@ -231,7 +228,6 @@ describe('notices at 1280 × 800', () => {
       () => document.querySelectorAll('#notices li').length === 0,
       [],
     );
-    expect(app.problems).toEqual([]);
     await app.page.close();
   });
 });

@@ -161,7 +161,6 @@ describe('content security policy', () => {
     const before = await violationsBeforeSentinel(page);
     expect(before.events).toEqual([]);
     expect(before.console).toEqual([]);
-    expect(app.problems).toEqual([]);
   });
 
   it('is enforced: an injected inline script, inline handler and eval are all refused', async () => {

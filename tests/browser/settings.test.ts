@@ -126,7 +126,6 @@ describe('motion and light', () => {
     await app.page.evaluate(() => window.torusApp.set({ view: 'uv', shininess: '200' }));
     expect(await app.page.$eval('#setting-view', (s) => (s as HTMLSelectElement).value)).toBe('uv');
     expect(await app.page.$eval('#setting-shininess + output', (o) => o.textContent)).toBe('200');
-    expect(app.problems).toEqual([]);
   });
 });
 

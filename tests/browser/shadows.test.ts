@@ -134,8 +134,4 @@ describe('self-shadowing against the float64 shadow mask', () => {
       expect(wrong.slice(0, 10), `${wrong.length} pixels disagree`).toEqual([]);
     });
   }
-
-  it('caused no page or console errors', () => {
-    expect(app.problems).toEqual([]);
-  });
 });

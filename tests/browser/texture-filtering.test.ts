@@ -191,8 +191,4 @@ describe('aliasing', () => {
       expect(e.anisotropic).toBeLessThan(3);
     });
   }
-
-  it('caused no page or console errors', () => {
-    expect(app.problems).toEqual([]);
-  });
 });

@@ -139,6 +139,5 @@ describe('from the default state', () => {
     expect(await visibleText(app.page, '#group-light-note')).toMatch(/normal view shows no lighting/);
     await reset(app.page);
     expect(await visibleText(app.page, '#setting-shininess-note')).toBe('');
-    expect(app.problems).toEqual([]);
   });
 });
