@@ -6,7 +6,7 @@ import type { ShaderPart } from '../gpu/shader-source';
 import type { SolverBenchResult } from '../gpu/solver-bench';
 import { frameValues } from '../scene/frame-values';
 import { formatState } from '../scene/params';
-import { shaderVariant } from '../scene/shader-variant';
+import { shaderVariant, type ShaderVariant } from '../scene/shader-variant';
 import type { Solver } from '../scene/state';
 import type { RayInspection } from './ray-inspection';
 import type { TorusApp } from './torus-app';
@@ -54,6 +54,12 @@ export interface TorusAppApi {
     loseDevice(): Promise<void>;
     /** Compiles WGSL files as the app does; the errors with file and line. */
     shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]>;
+    /**
+     * Builds the torus pipelines of each variant as a state needing it would, drawing nothing: a
+     * shaded variant without anti-aliasing (what the loop draws while moving) its reshade one too.
+     * Rejects with the first pipeline that does not build.
+     */
+    buildVariants(variants: readonly ShaderVariant[]): Promise<void>;
   };
 }
 
@@ -127,6 +133,15 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
       shaderErrors: async (parts) => {
         await ready;
         return app.withGpu((gpu) => gpu.diagnostics.shaderErrors(parts));
+      },
+      buildVariants: async (variants) => {
+        await ready;
+        return app.withGpu(async (gpu) => {
+          for (const variant of variants) {
+            await gpu.renderer.preparePipeline(variant);
+            if (variant.view === 'shaded' && !variant.aa) await gpu.renderer.prepareReshade(variant);
+          }
+        });
       },
     },
   };
