@@ -2,7 +2,9 @@
 // size change every few frames. After a warm-up that has met every combination, no GPU object is
 // created that is not destroyed again (buffers and textures are counted by creation and by
 // destroy(); pipelines, bind groups and samplers have no destroy, so they must not be created at
-// all), the JS heap grows by less than 5 MB, and nothing reaches the console as an error.
+// all), the JS heap grows by less than 5 MB, and nothing reaches the console as an error. The
+// canvas is tiny and nothing is read back between frames: what is soaked is the app's resources,
+// which do not depend on the pixels.
 
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession } from './support/browser-session';
@@ -21,7 +23,7 @@ afterAll(async () => session?.close());
 
 describe('soak', () => {
   it(`draws ${FRAMES} frames while switching settings, without growing`, async () => {
-    const app = await session.open('size=64x64&animate=0', { beforeNavigation: countGpuObjects });
+    const app = await session.open('size=16x16&animate=0', { beforeNavigation: countGpuObjects });
     const cdp = await app.page.createCDPSession();
     const heap = async () => {
       await cdp.send('HeapProfiler.collectGarbage');
@@ -35,7 +37,7 @@ describe('soak', () => {
           const patterns = ['checkered', 'geometric', 'waves'];
           const views = ['shaded', 'normal', 'mask', 'uv', 'depth', 'shadow'];
           const filters = ['nearest', 'linear', 'trilinear', 'anisotropic'];
-          const sizes = ['64x64', '80x60', '48x96'];
+          const sizes = ['16x16', '20x15', '12x24'];
           for (let frame = from; frame < from + count; frame++) {
             const step = Math.floor(frame / every);
             if (frame % every === 0) {
