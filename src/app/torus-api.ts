@@ -7,7 +7,7 @@ import type { SolverBenchResult } from '../features/diagnostics/index';
 import { loadDiagnostics } from './feature-registry';
 import { frameValues } from '../scene/frame-values';
 import { formatState } from '../scene/params';
-import { shaderVariant } from '../scene/shader-variant';
+import { shaderVariant, type ShaderVariant } from '../scene/shader-variant';
 import type { Solver } from '../scene/state';
 import type { RayInspection } from '../features/inspector/index';
 import type { TorusApp } from './torus-app';
@@ -42,6 +42,12 @@ export interface TorusAppApi {
     ): Promise<SolverBenchReport>;
     loseDevice(): Promise<void>;
     shaderErrors(parts: readonly ShaderPart[]): Promise<readonly string[]>;
+    /**
+     * Builds the torus pipelines of each variant as a state needing it would, drawing nothing: a
+     * shaded variant without anti-aliasing (what the loop draws while moving) its reshade one too.
+     * Rejects with the first pipeline that does not build.
+     */
+    buildVariants(variants: readonly ShaderVariant[]): Promise<void>;
   };
 }
 
@@ -117,6 +123,15 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
       shaderErrors: async (parts) => {
         const { diagnosticsOf } = await diagnostics();
         return app.scene.withGpu((gpu) => diagnosticsOf(gpu).shaderErrors(parts));
+      },
+      buildVariants: async (variants) => {
+        await ready;
+        return app.scene.withGpu(async (gpu) => {
+          for (const variant of variants) {
+            await gpu.renderer.preparePipeline(variant);
+            if (variant.view === 'shaded' && !variant.aa) await gpu.renderer.prepareReshade(variant);
+          }
+        });
       },
     },
   };
