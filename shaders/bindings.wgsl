@@ -24,6 +24,7 @@ struct Frame {
   pixelOrigin: vec2f,      // where the render target's pixel (0, 0) lies in that picture
   targetSize: vec2f,       // the render pass's viewport in pixels (the picture, or a band of it)
   cutNormal: vec3f,        // the cut plane's unit normal in the torus frame: dot(p, n) ≤ 0 is kept
+  compareSplit: f32,       // the split picture's divider, a fraction of the width; -1 without one
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;

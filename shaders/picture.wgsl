@@ -13,6 +13,8 @@ override SHADOWS: bool = true;
 override NEAREST_TEXELS: bool = true;
 // Trace with the closed-form baseline instead of the robust solver.
 override CLASSIC_SOLVER: bool = false;
+// The split picture: the baseline left of the divider, the robust solver right of it.
+override COMPARE_SOLVERS: bool = false;
 
 const VIEW_SHADED: u32 = 0u;
 const VIEW_NORMAL: u32 = 1u;
@@ -41,9 +43,18 @@ fn classicHit(ray: TraceRay) -> TorusHit {
   return TorusHit(t > 0.0, ray.tMin + t / frame.majorRadius);
 }
 
+// Whether the classic baseline draws the pixel at `point` (a pixel centre of the render target):
+// with COMPARE_SOLVERS, a centre left of the divider (compareSplit · the picture's width).
+fn classicPixel(point: vec2f) -> bool {
+  if (COMPARE_SOLVERS) {
+    return point.x + frame.pixelOrigin.x < frame.compareSplit * frame.viewportSize.x;
+  }
+  return CLASSIC_SOLVER;
+}
+
 // The march every pixel runs, or the classic baseline.
-fn marchPicture(ray: TraceRay) -> MarchHit {
-  if (CLASSIC_SOLVER) {
+fn marchPicture(ray: TraceRay, classic: bool) -> MarchHit {
+  if (classic) {
     let hit = classicHit(ray);
     return MarchHit(hit.found, hit.t, true);
   }
@@ -51,8 +62,8 @@ fn marchPicture(ray: TraceRay) -> MarchHit {
 }
 
 // The full search, or the classic baseline.
-fn searchPicture(ray: TraceRay) -> TorusHit {
-  if (CLASSIC_SOLVER) {
+fn searchPicture(ray: TraceRay, classic: bool) -> TorusHit {
+  if (classic) {
     return classicHit(ray);
   }
   return searchTorus(ray, frame.minorRadius, frame.cutNormal);

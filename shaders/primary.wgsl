@@ -18,7 +18,7 @@ fn listForRefine(point: vec2f) {
 // The pixel's picture from the march; an undecided pixel is listed for the refine pass.
 fn primarySample(point: vec2f) -> PixelSample {
   let ray = pictureRay(point);
-  let hit = marchPicture(ray);
+  let hit = marchPicture(ray, classicPixel(point));
   if (!hit.certain) {
     listForRefine(point);
   }

@@ -15,7 +15,7 @@ fn refineVertex(@builtin(vertex_index) vertex: u32) -> @builtin(position) vec4f 
 
 fn refinedSample(point: vec2f) -> PixelSample {
   let ray = pictureRay(point);
-  return shadeHit(ray, searchPicture(ray), 1.0);
+  return shadeHit(ray, searchPicture(ray, classicPixel(point)), 1.0);
 }
 
 @fragment

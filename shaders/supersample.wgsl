@@ -28,10 +28,12 @@ fn subsampleOffset(k: i32) -> vec2f {
 @fragment
 fn supersampleMain(@builtin(position) fragCoord: vec4f) -> @location(0) vec4f {
   let corner = fragCoord.xy - 0.5;
+  // Every ray of the pixel takes the solver of the pixel's centre.
+  let classic = classicPixel(fragCoord.xy);
   var sum = vec3f(0.0);
   for (var k = 0; k < AA_SAMPLES; k++) {
     let ray = pictureRay(corner + subsampleOffset(k));
-    let hit = marchPicture(ray);
+    let hit = marchPicture(ray, classic);
     // Each ray stands for an eighth of the pixel: a texture footprint of about 0.35 of its side.
     sum += shadeHit(ray, TorusHit(hit.found, hit.t), 0.35).colour;
   }

@@ -27,6 +27,7 @@ export const FRAME_FIELDS = {
   pixelOrigin: { offset: 192, type: 'vec2f' },
   targetSize: { offset: 200, type: 'vec2f' },
   cutNormal: { offset: 208, type: 'vec3f' },
+  compareSplit: { offset: 220, type: 'f32' },
 } as const satisfies Record<string, { offset: number; type: FieldType }>;
 
 export const FRAME_SIZE = 224;

@@ -5,6 +5,7 @@
 import { apply, transpose, worldFromObject, type Mat3 } from '../math/rotation';
 import { fromAzimuthElevation, type Vec3 } from '../math/vec3';
 import { cameraBasis, fittedEye, traceFrame, type CameraBasis } from './camera';
+import { compareSplitUniform } from './compare-split';
 import { cutNormal } from './cut-plane';
 import type { FrameFieldValues } from './frame-uniforms';
 import { ALBEDO, AMBIENT, BACKGROUND, textureRepeat } from './look';
@@ -79,7 +80,7 @@ export function framePlan(
   const values = valuesOf(state, view, width, height, canvasWidth / canvasHeight);
   // The baseline is traced as published, over the whole frame, so that its misses count too.
   const rect =
-    state.solver === 'classic'
+    state.solver === 'classic' || state.compare
       ? { x: 0, y: 0, width, height }
       : torusScreenRect(
           view.basis,
@@ -106,7 +107,7 @@ export function framePlan(
 function geometryOf(state: SceneState, seconds: number, eye: Vec3, width: number, height: number): string {
   const pose = poseAt(state, seconds);
   const spin = state.spinAxis === 'world' ? pose.spin : 0;
-  const { majorRadius, minorRadius, target, fov, solver, spinAxis, cut } = state;
+  const { majorRadius, minorRadius, target, fov, solver, spinAxis, cut, compare, split } = state;
   return JSON.stringify([
     majorRadius,
     minorRadius,
@@ -120,6 +121,7 @@ function geometryOf(state: SceneState, seconds: number, eye: Vec3, width: number
     width,
     height,
     solver,
+    compare && split,
   ]);
 }
 
@@ -184,5 +186,6 @@ function valuesOf(state: SceneState, view: FrameView, width: number, height: num
     pixelOrigin: [0, 0],
     targetSize: [width, height],
     cutNormal: cutNormal(trace.eyeInObject, trace.up),
+    compareSplit: compareSplitUniform(state),
   };
 }

@@ -150,6 +150,8 @@ const PARAMS = {
   shininess: spec({ key: 'shininess', parse: numberIn(...SHININESS_RANGE), format: formatNumber }),
   shadows: spec({ key: 'shadows', parse: parseSwitch, format: formatSwitch }),
   cut: spec({ key: 'cut', parse: parseSwitch, format: formatSwitch }),
+  compare: spec({ key: 'compare', parse: parseSwitch, format: formatSwitch }),
+  split: spec({ key: 'split', parse: numberIn(0, 1), format: formatNumber }),
 } as const;
 
 export type ParamName = keyof typeof PARAMS;

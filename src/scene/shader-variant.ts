@@ -5,8 +5,11 @@
 import { FACTORED_FIELD_BELOW, FAT_TUBE_FROM, SOLVER_CONSTANTS } from './solver-constants';
 import { VIEWS, type SceneState, type Solver, type View } from './state';
 
+/** The picture's solver: one of the two, or both split at the divider (compare=1). */
+export type PictureSolver = Solver | 'compare';
+
 export interface ShaderVariant {
-  readonly solver: Solver;
+  readonly solver: PictureSolver;
   readonly view: View;
   readonly textured: boolean;
   /** The nearest filter: texels are read directly, with no sampler and no gradients. */
@@ -29,7 +32,7 @@ export type SolverField = Pick<ShaderVariant, 'factoredField' | 'fatTube' | 'cut
 export function shaderVariant(state: SceneState): ShaderVariant {
   const textured = state.texture && state.view === 'shaded';
   return {
-    solver: state.solver,
+    solver: state.compare ? 'compare' : state.solver,
     view: state.view,
     textured,
     nearestTexels: textured && state.filter === 'nearest',
@@ -65,6 +68,7 @@ export function overrideConstants(variant: ShaderVariant): Record<string, number
   return {
     ...SOLVER_CONSTANTS,
     CLASSIC_SOLVER: variant.solver === 'classic' ? 1 : 0,
+    COMPARE_SOLVERS: variant.solver === 'compare' ? 1 : 0,
     VIEW: VIEWS.indexOf(variant.view),
     TEXTURED: variant.textured ? 1 : 0,
     NEAREST_TEXELS: variant.nearestTexels ? 1 : 0,

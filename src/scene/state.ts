@@ -62,6 +62,10 @@ export interface SceneState {
   readonly shadows: boolean;
   /** The half of space on the eye's side of the axial plane facing it is removed (src/scene/cut-plane.ts). */
   readonly cut: boolean;
+  /** The split picture: the classic solver left of the divider, the robust one right of it. */
+  readonly compare: boolean;
+  /** The divider's place, a fraction 0–1 of the picture's width (src/scene/compare-split.ts). */
+  readonly split: number;
 }
 
 export const DEFAULT_MINOR_RATIO = 0.4;
@@ -100,6 +104,8 @@ export const DEFAULT_STATE: SceneState = {
   shininess: 40,
   shadows: true,
   cut: false,
+  compare: false,
+  split: 0.5,
 };
 
 /**

@@ -10,6 +10,7 @@ import type { GpuSession } from '../../gpu/gpu-session';
 import { rayInspectorOf, type InspectionRows } from './ray-pass';
 import { frameValues } from '../../scene/frame-values';
 import { pixelRay, type PixelRay } from './pixel-ray';
+import { solverAt } from '../../scene/compare-split';
 import { shaderVariant } from '../../scene/shader-variant';
 import type { SceneState } from '../../scene/state';
 
@@ -22,6 +23,8 @@ export interface RayInspection {
   readonly t: number | null;
   /** Which solve drew the pixel: the straight-line march, or the full search where it was undecided. */
   readonly solvedBy: 'march' | 'full search' | 'classic';
+  /** In the split picture (compare=1), the divider's side the pixel lies on; null without a split. */
+  readonly side: 'left' | 'right' | null;
   readonly miss: MissReason | null;
   readonly point: { readonly object: Vec3; readonly world: Vec3 } | null;
   /** World, unit. */
@@ -78,7 +81,7 @@ export function describeInspection(
   pixel: readonly [number, number],
   rows: InspectionRows,
   ray: PixelRay,
-  options: { classic: boolean; antialiasing: boolean },
+  options: { classic: boolean; antialiasing: boolean; side?: 'left' | 'right' | null },
 ): RayInspection {
   const row = (k: number) => rows[k] ?? ([0, 0, 0, 0] as const);
   const [marchFound, marchT, marchCertain] = row(0);
@@ -124,6 +127,7 @@ export function describeInspection(
     hit: found,
     t: found ? world(tHit) : null,
     solvedBy: options.classic ? 'classic' : certain ? 'march' : 'full search',
+    side: options.side ?? null,
     miss,
     point: found ? { object: scale(objectPoint, R), world: apply(ray.worldFromObject, scale(objectPoint, R)) } : null,
     normal: found ? normalize(apply(ray.worldFromObject, normalObject)) : null,
@@ -171,8 +175,10 @@ export async function inspectPixel(
     state.filter,
     gpu.renderer.sampler(state.filter),
   );
+  const classic = solverAt(state, x, width) === 'classic';
   return describeInspection([x, y], rows, pixelRay(state, seconds, width, height, x, y), {
-    classic: state.solver === 'classic',
+    classic,
     antialiasing: variant.aa,
+    side: state.compare ? (classic ? 'left' : 'right') : null,
   });
 }

@@ -59,10 +59,10 @@ fn allRoots(ray: TraceRay, rho: f32, q: TorusQuartic) -> array<f32, 5> {
 // where the march is undecided, as the primary and refine passes draw it.
 fn drawnDistance(point: vec2f) -> f32 {
   let ray = pictureRay(point);
-  let march = marchPicture(ray);
+  let march = marchPicture(ray, classicPixel(point));
   var hit = TorusHit(march.found, march.t);
   if (!march.certain) {
-    hit = searchPicture(ray);
+    hit = searchPicture(ray, classicPixel(point));
   }
   return select(-1.0, hit.t - ray.tMin, hit.found);
 }
@@ -75,8 +75,8 @@ fn inspectMain() {
   // Roots over the whole ray ahead of the eye, as the float64 reference has them: the cut changes
   // which one the picture shows, not the roots.
   let q = torusQuartic(ray, rho, vec3f(0.0));
-  let march = marchPicture(ray);
-  let search = searchPicture(ray);
+  let march = marchPicture(ray, classicPixel(point));
+  let search = searchPicture(ray, classicPixel(point));
   var hit = search;
   if (march.certain) {
     hit = TorusHit(march.found, march.t);

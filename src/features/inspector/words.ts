@@ -91,6 +91,11 @@ const SOLVED_BY: Record<RayInspection['solvedBy'], string> = {
   classic: 'the closed-form classic solver (solver=classic)',
 };
 
+const SIDES = {
+  left: 'left of the divider, where the classic solver draws',
+  right: 'right of the divider, where the robust solver draws',
+} as const;
+
 /** The light of a hit in words: the factors, then lit, in shadow or facing away. */
 function lightWords(light: NonNullable<RayInspection['light']>): string {
   const terms = `ambient ${formatNumber(light.ambient, 3)}, diffuse ${formatNumber(light.diffuse, 3)}, highlight ${formatNumber(light.highlight, 3)}`;
@@ -123,6 +128,7 @@ export function detailRows(inspection: RayInspection): [string, string][] {
   }
   if (!inspection.hit && inspection.miss) rows.push(['miss', missWords(inspection.miss)]);
   rows.push(['decided by', SOLVED_BY[inspection.solvedBy]]);
+  if (inspection.side) rows.push(['split picture', SIDES[inspection.side]]);
   return rows;
 }
 

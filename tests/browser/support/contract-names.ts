@@ -14,6 +14,7 @@ export const NUMBER_NAMES = [
   'tiltSpeed',
   'lightSpeed',
   'shininess',
+  'split',
 ] as const;
 
 /** Parameters whose value is one of a list of names (`pattern`: the built-in patterns). */
@@ -27,7 +28,16 @@ export const CHOICE_NAMES: Readonly<Record<string, readonly string[]>> = {
 };
 
 /** Parameters that are `1` (on) or `0` (off). */
-export const SWITCH_NAMES: readonly string[] = ['texture', 'aa', 'animate', 'stats', 'specular', 'shadows', 'cut'];
+export const SWITCH_NAMES: readonly string[] = [
+  'texture',
+  'aa',
+  'animate',
+  'stats',
+  'specular',
+  'shadows',
+  'cut',
+  'compare',
+];
 
 /** Parameters with a value of their own shape: points `x,y,z`, `azimuth,elevation`, `WxH`. */
 export const SHAPED_NAMES: readonly string[] = ['eye', 'target', 'light', 'size'];

@@ -61,6 +61,8 @@ function plausibleNumber(random: Random, name: string): number {
       return random() < 0.3 ? pick(random, [0.01, 170, 0.00999, 170.0001, 180, 0, -45]) : uniform(random, 0.01, 170);
     case 'shininess':
       return random() < 0.3 ? pick(random, [1, 1000, 0.999, 1000.5, 0, -5]) : logUniform(random, 1, 1000);
+    case 'split':
+      return random() < 0.3 ? pick(random, [0, 1, -0, 0.5, -0.001, 1.0001, 2]) : uniform(random, 0, 1);
     case 'tilt':
     case 'spin':
       return random() < 0.2 ? pick(random, [1e308, -1e308, 360, -720]) : uniform(random, -720, 720);

@@ -40,6 +40,8 @@ export function stateViolations(state: ReportedState): string[] {
   }
   const [shininess = NaN] = numbers(state.shininess, 1) ?? [];
   if (!(shininess >= 1 && shininess <= 1000)) say('shininess', 'is outside [1, 1000]');
+  const [split = NaN] = numbers(state.split, 1) ?? [];
+  if (!(split >= 0 && split <= 1)) say('split', 'is outside [0, 1]');
   const eye = numbers(state.eye, 3);
   const target = numbers(state.target, 3);
   for (const [name, point] of [

@@ -41,6 +41,8 @@ function randomState(random: Random): SceneState {
     filter: pick(FILTERS),
     size: random() < 0.5 ? null : { width: 1 + Math.floor(random() * 4096), height: 1 + Math.floor(random() * 4096) },
     animate: random() < 0.5,
+    compare: random() < 0.5,
+    split: random() < 0.2 ? pick([0, 1, 0.5]) : random(),
   };
 }
 

@@ -20,6 +20,7 @@ const HIT: RayInspection = {
   hit: true,
   t: 3.25,
   solvedBy: 'march',
+  side: null,
   miss: null,
   point: { object: [1, 0.2, 0.3], world: [1.1, 0.1, 0.2] },
   normal: [0, 1, 0],
