@@ -2,7 +2,7 @@
 // starts the renderer. Only wiring lives here.
 
 import './style.css';
-import { loadInspector, loadVideo } from './app/feature-registry';
+import { loadCompare, loadInspector, loadVideo } from './app/feature-registry';
 import { TorusApp } from './app/torus-app';
 import { createTorusApi } from './app/torus-api';
 import { GpuUnavailableError } from './gpu/gpu-context';
@@ -118,6 +118,25 @@ bindControls(
 );
 const showPanel = bindPanelToggle(element<HTMLButtonElement>('#settings-toggle'), element<HTMLElement>('#panel'));
 buildSettingsPanel(element<HTMLElement>('#settings-body'), app, report);
+
+// The split picture's divider and count load when compare mode is first on.
+let compareView: Promise<void> | null = null;
+const showCompare = (on: boolean): void => {
+  if (!on || compareView) return;
+  const after = element<HTMLElement>('#setting-compare').closest<HTMLElement>('.setting') ?? canvas;
+  const viewport = element<HTMLElement>('.viewport');
+  compareView = loadCompare().then(({ createCompareView }) =>
+    createCompareView(app, { canvas, viewport, after }, report),
+  );
+  compareView.catch((error: unknown) => ((compareView = null), report(error)));
+};
+void ready.then(
+  () => {
+    showCompare(app.getState().compare);
+    app.on('state', ({ state }) => showCompare(state.compare));
+  },
+  () => undefined,
+);
 
 const inspectButton = element<HTMLButtonElement>('#inspect');
 const makeInspectMode = async () =>

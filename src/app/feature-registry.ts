@@ -5,3 +5,4 @@
 export const loadInspector = () => import('../features/inspector/index');
 export const loadVideo = () => import('../features/video/index');
 export const loadDiagnostics = () => import('../features/diagnostics/index');
+export const loadCompare = () => import('../features/compare/index');

@@ -12,6 +12,7 @@ import {
   MAX_MINOR_RATIO,
   MIN_MINOR_RATIO,
   SHININESS_RANGE,
+  SOLVERS,
   SPIN_AXES,
   VIEWS,
   wrapDegrees,
@@ -74,7 +75,7 @@ const speed = (id: string, label: string, key: 'spinSpeed' | 'tiltSpeed' | 'ligh
   write: (v) => ({ [key]: String(v) }),
 });
 
-type Flag = 'specular' | 'shadows' | 'aa' | 'stats' | 'cut';
+type Flag = 'specular' | 'shadows' | 'aa' | 'stats' | 'cut' | 'compare';
 const toggle = (id: string, label: string, key: Flag, note?: Common['note']): SwitchSetting => ({
   kind: 'switch',
   id,
@@ -232,6 +233,16 @@ export const SETTING_GROUPS: readonly SettingGroup[] = [
       toggle('aa', 'Anti-aliasing', 'aa', (s) =>
         s.view === 'shaded' || s.view === 'mask' ? null : 'Debug views trace one ray per pixel centre.',
       ),
+      {
+        kind: 'choice',
+        id: 'solver',
+        label: 'Solver',
+        options: choices(SOLVERS, { robust: 'Ours (robust)', classic: "The report's closed form (classic)" }),
+        note: (s) => (s.compare ? 'Compare draws both: the closed form left of the divider, ours right of it.' : null),
+        read: (s) => s.solver,
+        write: (v) => ({ solver: v }),
+      },
+      toggle('compare', 'Compare solvers (split picture)', 'compare'),
       toggle('stats', 'Frame time', 'stats'),
     ],
   },

@@ -3,6 +3,7 @@
 
 import { readdirSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { DISAGREEMENT_SHADER_PARTS } from '../../../src/features/compare/disagreement-pass';
 import { PEER_SHADER_PARTS } from '../../../src/features/diagnostics/peer';
 import { INSPECT_SHADER_PARTS } from '../../../src/features/inspector/ray-pass';
 import {
@@ -25,6 +26,7 @@ const PROGRAMS = [
   UPSCALE_SHADER_PARTS,
   PEER_SHADER_PARTS,
   INSPECT_SHADER_PARTS,
+  DISAGREEMENT_SHADER_PARTS,
 ];
 
 /** `@group(g) @binding(b)` declarations of a part, as [g, b] pairs. */
