@@ -149,14 +149,6 @@ describe('the split picture, pixel for pixel', () => {
   });
 });
 
-it('counts few or none at the default view', async () => {
-  const app = await session.open(`${SMALL}&compare=1`);
-  const near = await countShown(app.page);
-  expect(near.disagree).toBeLessThan(0.002 * near.pixels);
-  console.log(`default view: ${near.disagree} of ${near.pixels} pixels disagree`);
-  await app.page.close();
-});
-
 describe('links and state()', () => {
   it('state() carries compare and split, and the link made from it draws the same picture', async () => {
     const first = await session.open(`${SMALL}&${FAR}&compare=1&split=0.625`);
@@ -173,17 +165,22 @@ describe('links and state()', () => {
     await again.page.close();
   });
 
-  it('ignores a bad split or compare with a notice, keeping what it had', async () => {
+  it('ignores a bad split or compare with a notice; at the default view few pixels or none disagree', async () => {
     const app = await session.open(`${SMALL}&compare=yes&split=1.5`, {
       expectedConsole: [/Ignored compare=/, /Ignored split=/],
     });
-    const state = await appState(app.page);
+    const { page } = app;
+    const state = await appState(page);
     expect(state.compare).toBe('0');
     expect(state.split).toBe('0.5');
-    const notices = await app.page.$eval('#notices', (n) => n.textContent ?? '');
+    const notices = await page.$eval('#notices', (n) => n.textContent ?? '');
     expect(notices).toMatch(/split/);
     expect(notices).toMatch(/compare/);
-    await app.page.close();
+    await page.evaluate(() => window.torusApp.set({ compare: '1' }));
+    const near = await countShown(page);
+    expect(near.disagree).toBeLessThan(0.002 * near.pixels);
+    console.log(`default view: ${near.disagree} of ${near.pixels} pixels disagree`);
+    await page.close();
   });
 });
 
@@ -245,6 +242,27 @@ describe('desktop, 1280 × 800', () => {
     expect(await page.$eval('.compare-handle', (h) => h.getAttribute('aria-valuenow'))).toBe('0.0');
     await page.keyboard.press('PageUp');
     await splitNear(page, 0.1);
+  });
+
+  it('the inspector, by clicks on either side, says which solver drew the pixel', async () => {
+    const { page } = app;
+    const canvas = await boxOf(page, '#view');
+    const details = () => page.$eval('#inspect-details', (d) => d.textContent ?? '');
+    await page.click('#inspect');
+    await waitInPage(
+      page,
+      'the inspector to open',
+      () => !document.querySelector<HTMLElement>('#inspector')!.hidden,
+      [],
+    );
+    await page.mouse.click(canvas.x + 0.05 * canvas.width, canvas.y + canvas.height / 2);
+    await pollUntil(page, 'an inspection left of the divider', async () => /left of the divider/.test(await details()));
+    expect(await details()).toMatch(/closed-form classic solver/);
+    await page.mouse.click(canvas.x + 0.5 * canvas.width, canvas.y + canvas.height / 2);
+    await pollUntil(page, 'an inspection right of the divider', async () =>
+      /right of the divider/.test(await details()),
+    );
+    expect(await details()).not.toMatch(/closed-form classic solver/);
   });
 
   it('axe finds nothing with the compare UI open', async () => {

@@ -1,7 +1,8 @@
 // Golden images of the app's pictures at 256×256 with time frozen: each pattern with the texture
 // on, the plain albedo with it off, the debug views, and each quality mode (anti-aliasing off,
 // the anti-aliased mask, highlights and shadows off and on under a low light, each filter on a
-// grazing view), and the horn and a spindle torus, whole and cut open. Run `npm run golden:update` to change them (and the README screenshot), then
+// grazing view), the horn and a spindle torus, whole and cut open, and the split picture of the
+// far scene (320×240). Run `npm run golden:update` to change them (and the README screenshot), then
 // look at tests/output/screenshots/.
 
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -67,6 +68,14 @@ describe('golden images', () => {
       await app.page.close();
     });
   }
+
+  it('compare-far: the split picture at 2000 radii, the closed form left of the divider', async () => {
+    const { app, image } = await render('size=320x240&animate=0&eye=0,1100,2250&fov=0.08&compare=1&split=0.5');
+    expect(image.width).toBe(320);
+    expectGolden('compare-far', image);
+    expect(app.problems).toEqual([]);
+    await app.page.close();
+  });
 
   it('draws the same picture twice in a row', async () => {
     const app = await session.open(`${BASE}&pattern=waves`);
