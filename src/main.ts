@@ -123,11 +123,9 @@ buildSettingsPanel(element<HTMLElement>('#settings-body'), app, report);
 let compareView: Promise<void> | null = null;
 const showCompare = (on: boolean): void => {
   if (!on || compareView) return;
-  const after = element<HTMLElement>('#setting-compare').closest<HTMLElement>('.setting') ?? canvas;
+  const after = element<HTMLElement>('#setting-compare').parentElement ?? canvas;
   const viewport = element<HTMLElement>('.viewport');
-  compareView = loadCompare().then(({ createCompareView }) =>
-    createCompareView(app, { canvas, viewport, after }, report),
-  );
+  compareView = loadCompare().then((c) => c.createCompareView(app, { canvas, viewport, after }, report));
   compareView.catch((error: unknown) => ((compareView = null), report(error)));
 };
 void ready.then(

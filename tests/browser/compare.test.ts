@@ -265,6 +265,15 @@ describe('desktop, 1280 × 800', () => {
     expect(await details()).not.toMatch(/closed-form classic solver/);
   });
 
+  it('the Solver menu sets solver, which the split picture overrides and says so', async () => {
+    const { page } = app;
+    await page.select('#setting-solver', 'classic');
+    expect((await appState(page)).solver).toBe('classic');
+    expect(await page.$eval('#setting-solver-note', (n) => n.textContent ?? '')).toMatch(/classic left, robust right/);
+    await page.select('#setting-solver', 'robust');
+    expect((await appState(page)).solver).toBe('robust');
+  });
+
   it('axe finds nothing with the compare UI open', async () => {
     const { page } = app;
     await countShown(page);
