@@ -7,3 +7,4 @@ export const loadVideo = () => import('../features/video/index');
 export const loadEmbed = () => import('../features/embed/index');
 export const loadDiagnostics = () => import('../features/diagnostics/index');
 export const loadStudyControls = () => import('../features/study-controls/index');
+export const loadCompare = () => import('../features/compare/index');

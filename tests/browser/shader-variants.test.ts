@@ -1,5 +1,5 @@
-// Every shader variant the app can ask for compiles: the states that choose a variant (solver,
-// view, texture and filter, highlights, shadows, anti-aliasing, the tube's field, the cut) are
+// Every shader variant the app can ask for compiles: the states that choose a variant (solver or
+// the split of both, view, texture and filter, highlights, shadows, anti-aliasing, the tube's field, the cut) are
 // crossed, and for each distinct variant the torus shader, its override values written in as
 // constants, is compiled in the page (torusApp.debug.shaderErrors). Building a pipeline costs
 // SwiftShader about a second, so real pipelines (the loop's reshade ones too) are built
@@ -79,6 +79,7 @@ function everyState(): Record<string, string>[] {
     ['aa', SWITCH],
     ['r', RADII.map(String)],
     ['cut', SWITCH],
+    ['compare', SWITCH],
   ];
   return axes.reduce(
     (crossed, [name, values]) => crossed.flatMap((state) => values.map((value) => ({ ...state, [name]: value }))),

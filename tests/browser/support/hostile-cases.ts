@@ -51,6 +51,7 @@ export const DEFAULT_NAMES: ReportedState = {
   specular: '1',
   shadows: '1',
   cut: '0',
+  compare: '0',
 };
 
 /**
