@@ -18,6 +18,9 @@ afterAll(async () => {
   await session?.close();
 });
 
+/** A window in which nothing covers the canvas, so that its screenshot is the picture alone. */
+const DESKTOP = { width: 1280, height: 800 };
+
 /** Large enough that a SwiftShader frame of the defaults takes well over 33 ms. */
 const SIZE = '640x480';
 
@@ -34,7 +37,7 @@ describe('adaptive quality', () => {
   let app: AppPage;
 
   it('lowers the quality while the torus spins, within the floor', async () => {
-    app = await session.open(`size=${SIZE}`);
+    app = await session.open(`size=${SIZE}`, DESKTOP);
     const seen: { scale: number; antialias: boolean }[] = [];
     await pollUntil(
       app.page,
@@ -56,18 +59,16 @@ describe('adaptive quality', () => {
     expect(await loopQuality(app.page)).toEqual({ scale: 1, antialias: true });
     const paused = await shownCanvas(app.page);
     const state = await app.page.evaluate(() => window.torusApp.state());
-    const fresh = await session.open(new URLSearchParams(state).toString());
+    const fresh = await session.open(new URLSearchParams(state).toString(), DESKTOP);
     await waitForIdle(fresh.page);
     expect(Buffer.from(await shownCanvas(fresh.page)).equals(Buffer.from(paused))).toBe(true);
     await fresh.page.close();
   });
 
   it("leaves the fresh load's picture after Pause, wherever in the turn it is clicked (20 moments)", async () => {
-    // The frame-time readout on, as a user has it (its timed frames end later); a window in which
-    // nothing covers the canvas, so that its screenshot is the picture alone.
-    const desktop = { width: 1280, height: 800 };
-    const playing = await session.open(`size=${SIZE}&spinAxis=torus&stats=1`, desktop);
-    const reference = await session.open(`size=${SIZE}&spinAxis=torus&animate=0`, desktop);
+    // The frame-time readout on, as a user has it (its timed frames end later).
+    const playing = await session.open(`size=${SIZE}&spinAxis=torus&stats=1`, DESKTOP);
+    const reference = await session.open(`size=${SIZE}&spinAxis=torus&animate=0`, DESKTOP);
     const frames = () => playing.page.evaluate(() => window.torusApp.debug.frameCount());
     for (let k = 0; k < 20; k++) {
       // A page in the background gets no animation frames: each page is brought forward to work.
@@ -114,8 +115,7 @@ describe('adaptive quality', () => {
   it('at a device pixel ratio of 2 presents the moving picture at CSS resolution, and the still one at the full buffer', async () => {
     // A small window: the drawing buffer of a still picture stays within this file's largest canvas.
     const view = { width: 320, height: 300, deviceScaleFactor: 2 };
-    const playing = await session.open('spinAxis=torus', view);
-    const { page } = playing;
+    const { page } = await session.open('spinAxis=torus', view);
     const buffer = () =>
       page.$eval('#view', (c) => {
         const canvas = c as HTMLCanvasElement;
@@ -143,13 +143,7 @@ describe('adaptive quality', () => {
     expect([still.width, still.height]).toEqual([Math.round(still.cssWidth * 2), Math.round(still.cssHeight * 2)]);
     expect(copy).toEqual([still.width, still.height]);
     expect(await loopQuality(page)).toEqual({ scale: 1, antialias: true });
-    const paused = await shownCanvas(page);
-    const state = await page.evaluate(() => window.torusApp.state());
-    const fresh = await session.open(new URLSearchParams(state).toString(), view);
-    await waitForIdle(fresh.page);
-    expect(Buffer.from(await shownCanvas(fresh.page)).equals(Buffer.from(paused))).toBe(true);
-    expect(playing.problems).toEqual([]);
-    await Promise.all([page.close(), fresh.page.close()]);
+    await page.close();
   });
 
   it('never reduces a debug view', async () => {

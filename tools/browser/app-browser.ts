@@ -77,7 +77,9 @@ export class AppBrowser {
   }
 
   async open(query = '', options: OpenOptions = {}): Promise<AppPage> {
-    const page = await this.context.newPage();
+    // A window of its own: a page behind another in one window gets no animation frames, and
+    // the files sharing the browser open pages at any moment.
+    const page = await this.context.newPage({ type: 'window' });
     page.setDefaultTimeout(120_000);
     await page.setViewport({
       width: options.width ?? 800,
