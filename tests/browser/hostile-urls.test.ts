@@ -48,6 +48,8 @@ const BASELINE = {
   shininess: '40',
   shadows: '1',
   cut: '0',
+  compare: '0',
+  split: '0.5',
 };
 
 /** The named parameters on first load (headless Chromium does not prefer reduced motion; under automation the frame-time display starts off). */
@@ -64,6 +66,7 @@ const DEFAULT_NAMES: ReportedState = {
   specular: '1',
   shadows: '1',
   cut: '0',
+  compare: '0',
 };
 
 /**
