@@ -42,10 +42,18 @@ export function toggleTexture(app: ControlledApp): Promise<void> {
   return app.set({ texture: app.getState().texture ? '0' : '1' });
 }
 
-export function bindControls(app: ControlledApp, elements: ControlElements, report: (error: unknown) => void): void {
-  const { pattern, texture, pause, reset } = elements;
+/**
+ * A pattern menu: a choice sets the state's pattern; the returned function shows a state in it,
+ * listing the patterns again when one was added.
+ */
+export function bindPatternMenu(
+  app: ControlledApp,
+  pattern: HTMLSelectElement,
+  report: (error: unknown) => void,
+): (state: SceneState) => void {
   let listed = -1;
-  const reflect = (state: SceneState): void => {
+  pattern.addEventListener('change', () => void app.set({ pattern: pattern.value }).catch(report));
+  return (state) => {
     const patterns = app.patterns.list();
     if (patterns.length !== listed) {
       fillOptions(
@@ -58,11 +66,18 @@ export function bindControls(app: ControlledApp, elements: ControlElements, repo
     if (pattern.value !== state.pattern && patterns.some((p) => p.name === state.pattern)) {
       pattern.value = state.pattern;
     }
+  };
+}
+
+export function bindControls(app: ControlledApp, elements: ControlElements, report: (error: unknown) => void): void {
+  const { pattern, texture, pause, reset } = elements;
+  const showPattern = bindPatternMenu(app, pattern, report);
+  const reflect = (state: SceneState): void => {
+    showPattern(state);
     texture.setAttribute('aria-pressed', String(state.texture));
     pause.textContent = state.animate ? 'Pause' : 'Play';
     reset.disabled = isDefaultView(state);
   };
-  pattern.addEventListener('change', () => void app.set({ pattern: pattern.value }).catch(report));
   texture.addEventListener('click', () => void toggleTexture(app).catch(report));
   pause.addEventListener('click', () => void togglePlaying(app).catch(report));
   reset.addEventListener('click', () => void app.resetView().catch(report));

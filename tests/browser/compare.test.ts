@@ -5,15 +5,13 @@
 // and state() carry compare and split, bad values are notices; the inspector says which solver drew
 // a pixel; with `size` the handle sits outside the canvas; axe finds nothing on desktop and phone.
 
-import { createRequire } from 'node:module';
 import type { CDPSession, Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { appState, BrowserSession, type AppPage } from './support/browser-session';
+import { axeViolations } from './support/axe';
 import { readCanvas, type Image } from './support/images';
 import { DESKTOP, boxOf, intersects, phone, screenshotPage } from './support/layout';
 import { pollUntil, waitInPage } from './support/waits';
-
-const axePath = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 
 /** The contract's far scene: 2000 radii away, where the closed form falls apart. */
 const FAR = 'eye=0,1100,2250&fov=0.08';
@@ -67,17 +65,6 @@ async function countShown(page: Page): Promise<{ disagree: number; pixels: numbe
 
 /** axe's script is added to the page, past its security policy. */
 const allowAxe = (page: Page) => page.setBypassCSP(true);
-
-async function axeViolations(page: Page): Promise<string[]> {
-  await page.addScriptTag({ path: axePath });
-  return page.evaluate(async () => {
-    const axe = (
-      window as unknown as { axe: { run(): Promise<{ violations: { id: string; nodes: { target: string[] }[] }[] }> } }
-    ).axe;
-    const result = await axe.run();
-    return result.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
-  });
-}
 
 const splitOf = async (page: Page) => Number((await appState(page)).split);
 

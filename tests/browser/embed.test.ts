@@ -5,16 +5,15 @@
 // gets no notice while a lost device, a broken image and missing WebGPU are still said; the
 // keyboard camera works; with `size` the overlay keeps off the canvas; axe finds nothing.
 
-import { createRequire } from 'node:module';
 import type { Frame, Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { appState, BrowserSession, type AppPage, type OpenOptions } from './support/browser-session';
+import { axeViolations } from './support/axe';
+import { copiedTexts, openWithClipboard } from './support/clipboard';
 import { recordCanvas } from './support/canvas-budget';
 import { imageFixtures } from './support/image-files';
 import { boxOf, intersects, reachable, screenshotPage, type Box } from './support/layout';
 import { pollUntil, waitInPage } from './support/waits';
-
-const axePath = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 
 let session: BrowserSession;
 beforeAll(async () => {
@@ -22,39 +21,8 @@ beforeAll(async () => {
 });
 afterAll(async () => session?.close());
 
-/** Axe allowed in (the policy forbids its inline script otherwise), the clipboard stubbed. */
-async function prepare(page: Page): Promise<void> {
-  await page.setBypassCSP(true);
-  await page.evaluateOnNewDocument(() => {
-    const copied: string[] = [];
-    Object.defineProperty(window, 'copiedTexts', { value: copied });
-    Object.defineProperty(navigator, 'clipboard', {
-      configurable: true,
-      value: { writeText: (text: string) => Promise.resolve(void copied.push(text)) },
-    });
-  });
-}
-
 function openWith(query: string, options: OpenOptions = {}): Promise<AppPage> {
-  const before = options.beforeNavigation;
-  return session.open(query, {
-    ...options,
-    beforeNavigation: async (page) => {
-      await before?.(page);
-      await prepare(page);
-    },
-  });
-}
-
-async function axeViolations(target: Page | Frame): Promise<string[]> {
-  await target.addScriptTag({ path: axePath });
-  return target.evaluate(async () => {
-    const axe = (
-      window as unknown as { axe: { run(): Promise<{ violations: { id: string; nodes: { target: string[] }[] }[] }> } }
-    ).axe;
-    const result = await axe.run();
-    return result.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
-  });
+  return openWithClipboard(session, query, options);
 }
 
 /** The overlay's code loads after the page's: waits for it. */
@@ -296,7 +264,7 @@ describe('Copy embed code, and its snippet in a host page', () => {
     const { page } = app;
     await page.click('#copy-embed');
     await untilNotice(page, /Embed code copied/);
-    const [code = ''] = await page.evaluate(() => (window as unknown as { copiedTexts: string[] }).copiedTexts);
+    const [code = ''] = await copiedTexts(page);
     expect(code).toMatch(/^<iframe src="[^"]+" width="640" height="360" title="[^"]+"[^<>]*><\/iframe>$/);
     const src = new URL(/src="([^"]+)"/.exec(code)![1]!.replace(/&amp;/g, '&'));
     expect(src.searchParams.get('embed')).toBe('1');

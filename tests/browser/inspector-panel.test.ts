@@ -10,6 +10,7 @@
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { axeViolations } from './support/axe';
+import { copiedTexts, openWithClipboard } from './support/clipboard';
 import { appState, BrowserSession, type AppPage, type OpenOptions } from './support/browser-session';
 import { PNG } from 'pngjs';
 import { expectGolden, saveScreenshot } from './support/golden';
@@ -22,31 +23,8 @@ beforeAll(async () => {
 });
 afterAll(async () => session?.close());
 
-/** The clipboard, stubbed so that what the page writes can be read back, and axe allowed in. */
-async function prepare(page: Page): Promise<void> {
-  await page.setBypassCSP(true);
-  await page.evaluateOnNewDocument(() => {
-    const copied: string[] = [];
-    Object.defineProperty(window, 'copiedTexts', { value: copied });
-    Object.defineProperty(navigator, 'clipboard', {
-      configurable: true,
-      value: { writeText: (text: string) => Promise.resolve(void copied.push(text)) },
-    });
-  });
-}
-
-const copiedTexts = (page: Page) =>
-  page.evaluate(() => (window as unknown as { copiedTexts: string[] }).copiedTexts.slice());
-
-function openWith(query: string, options: OpenOptions): Promise<AppPage> {
-  const before = options.beforeNavigation;
-  return session.open(query, {
-    ...options,
-    beforeNavigation: async (page) => {
-      await before?.(page);
-      await prepare(page);
-    },
-  });
+function openWith(query: string, options: OpenOptions = {}): Promise<AppPage> {
+  return openWithClipboard(session, query, options);
 }
 
 const summary = (page: Page) => page.$eval('#inspect-summary', (p) => p.textContent ?? '');

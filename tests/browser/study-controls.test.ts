@@ -4,17 +4,15 @@
 // scrubber (typed and dragged, Play going on from there), typing on a phone by touch, and axe on
 // the desktop and phone layouts with the new controls shown.
 
-import { createRequire } from 'node:module';
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { fittedDistance } from '../../src/scene/camera';
 import { wrapDegrees } from '../../src/scene/state';
 import { appState, afterTwoFrames, BrowserSession, type AppPage } from './support/browser-session';
+import { axeViolations } from './support/axe';
 import { readCanvas } from './support/images';
 import { DESKTOP, boxOf, phone, screenshotPage, torusBox } from './support/layout';
 import { waitForFrames, waitInPage } from './support/waits';
-
-const axePath = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
 
 let session: BrowserSession;
 beforeAll(async () => {
@@ -24,17 +22,6 @@ afterAll(async () => session?.close());
 
 /** axe's script is let in past the page's content security policy. */
 const allowAxe = (page: Page) => page.setBypassCSP(true);
-
-async function axeViolations(page: Page): Promise<string[]> {
-  await page.addScriptTag({ path: axePath });
-  return page.evaluate(async () => {
-    const axe = (
-      window as unknown as { axe: { run(): Promise<{ violations: { id: string; nodes: { target: string[] }[] }[] }> } }
-    ).axe;
-    const result = await axe.run();
-    return result.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
-  });
-}
 
 /** The study controls load after the first frame: waits for the last of them to be built. */
 const waitForStudyControls = (page: Page) =>

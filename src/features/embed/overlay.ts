@@ -4,8 +4,7 @@
 // keeps to the band below the canvas and hides where that band has no room for it.
 
 import type { SceneState } from '../../scene/state';
-import { togglePlaying, toggleTexture, type ControlledApp } from '../../ui/controls';
-import { fillOptions } from '../../ui/select-options';
+import { bindPatternMenu, togglePlaying, toggleTexture, type ControlledApp } from '../../ui/controls';
 import type { LinkedApp } from '../../ui/url-sync';
 import { openLink } from './embed-code';
 import { icon, setIcon, type IconName } from './icons';
@@ -57,17 +56,9 @@ export function showEmbedOverlay(
   for (const kind of ['pointerenter', 'focus', 'pointerdown', 'click', 'contextmenu']) {
     open.addEventListener(kind, follow);
   }
-  let listed = -1;
+  const showPattern = bindPatternMenu(app, pattern, report);
   const reflect = (state: SceneState): void => {
-    const patterns = app.patterns.list();
-    if (patterns.length !== listed) {
-      fillOptions(
-        pattern,
-        patterns.map(({ name, label }) => ({ value: name, label })),
-      );
-      listed = patterns.length;
-    }
-    if (patterns.some((p) => p.name === state.pattern)) pattern.value = state.pattern;
+    showPattern(state);
     const word = play.querySelector('.embed-word');
     if (word) word.textContent = state.animate ? 'Pause' : 'Play';
     setIcon(play, state.animate ? 'pause' : 'play');
@@ -76,7 +67,6 @@ export function showEmbedOverlay(
   };
   play.addEventListener('click', () => void togglePlaying(app).catch(report));
   texture.addEventListener('click', () => void toggleTexture(app).catch(report));
-  pattern.addEventListener('change', () => void app.set({ pattern: pattern.value }).catch(report));
   app.on('state', ({ state }) => reflect(state));
   reflect(app.getState());
   keepOffFixedCanvas(overlay, stage, canvas);
