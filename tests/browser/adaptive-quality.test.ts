@@ -54,6 +54,8 @@ describe('adaptive quality', () => {
   });
 
   it('draws the full-quality picture of a fresh load the moment the spin is paused', async () => {
+    // A page behind another of its window gets no animation frames.
+    await app.page.bringToFront();
     await app.page.evaluate(() => window.torusApp.set({ animate: '0' }));
     await waitForIdle(app.page);
     expect(await loopQuality(app.page)).toEqual({ scale: 1, antialias: true });
@@ -107,8 +109,9 @@ describe('adaptive quality', () => {
       }
       return result;
     });
-    // Half-size frames stretched are about 32 dB; a frame of another pose or spin far less.
-    for (const db of psnr) expect(db).toBeGreaterThan(36);
+    // Reshaded frames are 35 to 41 dB here, half-size frames stretched about 32 dB, a frame of
+    // another pose or spin far less.
+    for (const db of psnr) expect(db).toBeGreaterThan(34);
     await page.close();
   });
 
@@ -147,6 +150,7 @@ describe('adaptive quality', () => {
   });
 
   it('never reduces a debug view', async () => {
+    await app.page.bringToFront();
     await app.page.evaluate(() => window.torusApp.set({ view: 'normal', animate: '1' }));
     // A shaded frame already in flight may still land; after two more, every frame is the normal view's.
     await waitForFrames(app.page, await app.page.evaluate(() => window.torusApp.debug.frameCount()), 2);

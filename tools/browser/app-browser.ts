@@ -77,9 +77,7 @@ export class AppBrowser {
   }
 
   async open(query = '', options: OpenOptions = {}): Promise<AppPage> {
-    // A window of its own: a page behind another in one window gets no animation frames, and
-    // the files sharing the browser open pages at any moment.
-    const page = await this.context.newPage({ type: 'window' });
+    const page = await this.context.newPage();
     page.setDefaultTimeout(120_000);
     await page.setViewport({
       width: options.width ?? 800,
