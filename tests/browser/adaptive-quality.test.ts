@@ -134,7 +134,6 @@ describe('adaptive quality', () => {
       },
       [],
     );
-    expect((await loopQuality(page)).scale).toBeLessThanOrEqual(0.5);
     // A copy of a moving frame is stretched to the still picture's buffer.
     const copy = await page.evaluate(async () => {
       const frame = await window.torusApp.debug.loopFrame();

@@ -196,6 +196,13 @@ describe('notices at 1280 × 800', () => {
     const app = await session.open('animate=0&size=64x64&spinSpeed=360', { width: 1280, height: 800 });
     const client = await app.page.createCDPSession();
     await client.send('Page.setDownloadBehavior', { behavior: 'deny' });
+    // The video's controls are bound after the first frame; Save video is enabled then.
+    await waitInPage(
+      app.page,
+      'Save video to be enabled',
+      () => !document.querySelector<HTMLButtonElement>('#save-video')!.disabled,
+      [],
+    );
     await app.page.click('#video-size', { count: 3 });
     await app.page.keyboard.type('96x96');
     await app.page.select('#video-fps', '12');

@@ -111,9 +111,8 @@ describe('an image wider than the GPU allows', () => {
         ![...document.querySelectorAll('#notices li span')].some((n) => /could not be|is empty/.test(n.textContent)),
       [],
     );
-    expect((await notices(app.page)).join('\n')).toMatch(
-      /9000×8, larger than this GPU allows \(8192\); it was scaled down/,
-    );
+    // The scale-down notice comes once the texture is shown, which may be after the menu moved.
+    await untilNotice(app.page, /9000×8, larger than this GPU allows \(8192\); it was scaled down/);
   });
 });
 

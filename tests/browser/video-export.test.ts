@@ -13,6 +13,7 @@ import { assertNotBlank, readCanvas, type Image } from './support/images';
 import { followDownloads, type Downloads } from './support/downloads';
 import { countGpuObjects, createdBetween, gpuCounts } from './support/gpu-objects';
 import { screenshotPage } from './support/layout';
+import { waitInPage } from './support/waits';
 import { decodeVideo } from './support/video-reader';
 
 let session: BrowserSession;
@@ -28,6 +29,14 @@ afterAll(async () => session?.close());
 const status = (page: Page) => page.$eval('#video-status', (s) => s.textContent ?? '');
 const note = (page: Page) => page.$eval('#video-note', (s) => s.textContent ?? '');
 const saveDisabled = (page: Page) => page.$eval('#save-video', (b) => (b as HTMLButtonElement).disabled);
+/** The video's controls are bound after the first frame (the note says what Save video will do). */
+const videoBound = (page: Page) =>
+  waitInPage(
+    page,
+    'the video controls to be bound',
+    () => document.querySelector('#video-note')!.textContent !== '',
+    [],
+  );
 /** The video's one notice: its kind (the class it is shown with) and its text. */
 const videoNotice = (page: Page) =>
   page.$eval('#notices li[data-key="video"]', (li) => [li.className, li.querySelector('.notice-text')?.textContent]);
@@ -117,6 +126,7 @@ describe('Save video', () => {
   let app: AppPage;
   beforeAll(async () => {
     app = await session.open(SCENE, { width: 1280, height: 800, beforeNavigation: countGpuObjects });
+    await videoBound(app.page);
   });
 
   it('saves one turn, 12 frames of 96 × 96 over 1 s, whose frames match pixels() at their times', async () => {
@@ -307,6 +317,7 @@ describe('without an encoder', () => {
         });
       },
     });
+    await videoBound(app.page);
     expect(await saveDisabled(app.page)).toBe(true);
     expect(await note(app.page)).toMatch(/^Saving video needs WebCodecs, which this browser lacks/);
     assertNotBlank(await readCanvas(app.page));
@@ -321,6 +332,7 @@ describe('without an encoder', () => {
         });
       },
     });
+    await videoBound(app.page);
     await typeSize(app.page, '96x96');
     const said = await pressSave(app.page);
     expect(said).toMatch(/encodes none of VP9 \(WebM\), AV1 \(WebM\), H\.264 \(MP4\) at 96 × 96 at 30 fps/);
