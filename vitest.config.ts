@@ -1,4 +1,5 @@
 import { defineConfig } from 'vitest/config';
+import BudgetSequencer from './tests/support/budget-sequencer';
 
 // Two projects: fast unit tests of the maths and host logic, and browser tests that drive the
 // production build in headless Chromium, two files at a time: a browser test spends much of its
@@ -7,6 +8,8 @@ import { defineConfig } from 'vitest/config';
 export default defineConfig({
   test: {
     reporters: ['default', './tests/support/budget-reporter.ts'],
+    // The browser files start longest first (their budgets in docs/testing.md).
+    sequence: { sequencer: BudgetSequencer },
     projects: [
       {
         test: {

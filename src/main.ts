@@ -15,10 +15,11 @@ import { showFatalError } from './ui/fatal-error';
 import { FocusOrigin } from './ui/focus-origin';
 import { FrameStats } from './ui/frame-stats';
 import {
+  AHEAD_PARAM,
   EMBED_PARAM,
   INSPECT_PARAM,
   fractionParams,
-  parseEmbed,
+  parsePageSwitch,
   parseFraction,
   type Fraction,
 } from './scene/page-params';
@@ -43,7 +44,7 @@ function element<T extends Element>(selector: string): T {
 const asked = new URLSearchParams(window.location.search);
 // embed=1: the picture alone, for an iframe; the style sheet keeps the rest of the page out.
 const askedEmbed = asked.get(EMBED_PARAM);
-const embed = askedEmbed !== null && parseEmbed(askedEmbed);
+const embed = askedEmbed !== null && parsePageSwitch(askedEmbed);
 const embedded = embed === true;
 document.documentElement.classList.toggle('embed', embedded);
 
@@ -95,6 +96,12 @@ if (askedPoint !== null) {
   if (point.ok) inspectAt = point.fraction;
   else ignore(INSPECT_PARAM, askedPoint, `${point.reason}; the inspector stays closed`);
 }
+// ahead=0: nothing is built ahead in idle time (a slow machine, or a test page timing something
+// else); an embedded picture has no controls to build ahead for.
+const askedAhead = asked.get(AHEAD_PARAM);
+const ahead = askedAhead === null || parsePageSwitch(askedAhead);
+if (typeof ahead === 'string') ignore(AHEAD_PARAM, askedAhead ?? '', `${ahead}; building ahead stays on`);
+const buildAhead = ahead !== false && !embedded;
 // The address shows only what is used, so that a reload is clean.
 if (ignored.length > 0) {
   history.replaceState(history.state, '', addressWithoutIgnored(window.location.href, ignored, parsed.state, defaults));
@@ -107,6 +114,7 @@ const ready = app.start().then(
   () => {
     source = 'change';
     loading.hidden = true;
+    if (buildAhead) app.scene.startBuildingAhead();
     fillExportSizes(exportSize, app.scene.maxImageSize);
   },
   (error: unknown) => {

@@ -9,10 +9,11 @@ import type { Pixels } from '../gpu/canvas-readback';
 import { GpuSession, type OffscreenTarget } from '../gpu/gpu-session';
 import { resolveEye } from '../scene/frame-values';
 import { shaderVariant, variantKey, withoutAntialiasing } from '../scene/shader-variant';
-import { MAX_CANVAS_SIZE, foldPose, type SceneState } from '../scene/state';
+import { BUILT_IN_PATTERNS, MAX_CANVAS_SIZE, foldPose, type SceneState } from '../scene/state';
 import type { EventHub } from './app-events';
 import { drawCanvasFrame, type RenderedFrame } from './canvas-frame';
 import { CanvasSizer } from './canvas-sizer';
+import { BuildAhead } from './build-ahead';
 import { DeviceRecovery } from './device-recovery';
 import { FrameLoop } from './frame-loop';
 import { checkPictureSize, renderPicture, type ImageSeries } from './offscreen-pictures';
@@ -34,6 +35,9 @@ export interface SceneSource {
   state(): SceneState;
   seconds(): number;
 }
+
+/** The size of the picture a variant is first drawn at when built ahead: small, with an edge and the hole. */
+const WARM_SIZE = { width: 128, height: 96 } as const;
 
 /** The smallest share per side of the still buffer that a moving picture is presented at. */
 const MIN_PRESENTATION = 0.5;
@@ -78,6 +82,7 @@ export class GpuScene {
     (message) => this.events.emit({ kind: 'fatal', message }),
   );
   private readonly shown: ShownPattern;
+  private ahead: BuildAhead | null = null;
 
   constructor(
     private readonly canvas: HTMLCanvasElement,
@@ -139,7 +144,9 @@ export class GpuScene {
     await Promise.all(waits);
     this.prepareCanvasTargets();
     this.requestRender();
-    if (variantChanged) this.prepareLoopPipelines();
+    // A still picture's change is drawn first; building ahead prepares its moving frames after.
+    const resumed = next.animate && !previous.animate;
+    if ((variantChanged || resumed) && (next.animate || !this.ahead)) this.prepareLoopPipelines();
   }
 
   /** Decodes a user's image into a pattern of the library (after any device rebuild). */
@@ -299,6 +306,7 @@ export class GpuScene {
     await this.showPattern(this.state.pattern);
     this.prepareCanvasTargets();
     this.events.emit({ kind: 'notice', message: 'The GPU was reset; the picture has been restored.' });
+    this.ahead?.forget();
     this.requestRender();
     this.prepareLoopPipelines();
   }
@@ -310,6 +318,7 @@ export class GpuScene {
 
   /** GPU tasks run in turn, after any device rebuild. */
   private enqueue<T>(task: () => Promise<T>): Promise<T> {
+    this.ahead?.touch();
     return this.loop.enqueue(async () => {
       await this.recovery.pending;
       return task();
@@ -332,14 +341,60 @@ export class GpuScene {
   }
 
   private requestRender(): void {
+    this.ahead?.touch();
     if (this.gpu && this.shown.texture) this.loop.request();
+  }
+
+  /** From now on, builds in idle time what one change of a control would need (build-ahead.ts). */
+  startBuildingAhead(): void {
+    this.ahead ??= new BuildAhead({
+      state: () => this.state,
+      quiet: () => this.idle && !this.state.animate && this.gpu !== null,
+      prepareLoop: () => this.loopPipelines(),
+      warm: (state) => this.warm(state),
+      loadPatterns: () => this.loadPatterns(),
+    });
+    this.ahead.touch();
+  }
+
+  /** Whether building ahead has something left to build for the state on show. */
+  get buildingAhead(): boolean {
+    return this.ahead?.pending ?? false;
+  }
+
+  /** Builds `state`'s pipelines and draws it once, small and off screen, in turn with the frames. */
+  private warm(state: SceneState): Promise<void> {
+    return this.loop.enqueue(async () => {
+      const gpu = this.gpu;
+      const texture = this.shown.texture;
+      if (!gpu || !texture || this.recovery.pending) return;
+      gpu.renderer.prepareTexture(texture, state.filter);
+      const scene = { state: { ...state, size: null }, texture, seconds: this.source.seconds() };
+      await renderPicture(gpu, scene, WARM_SIZE);
+    });
+  }
+
+  /** Loads the built-in patterns into the library, so that choosing one waits for no download. */
+  private async loadPatterns(): Promise<void> {
+    for (const name of BUILT_IN_PATTERNS) {
+      const gpu = this.gpu;
+      if (!gpu) return;
+      await this.patterns.texture(gpu.uploader, name);
+    }
   }
 
   /** What the loop draws while the picture moves, built off the first frame's path. */
   private prepareLoopPipelines(): void {
+    void this.loopPipelines().catch(() => undefined);
+  }
+
+  private async loopPipelines(): Promise<void> {
+    const renderer = this.gpu?.renderer;
     const reduced = withoutAntialiasing(shaderVariant(this.state));
-    void this.gpu?.renderer.preparePipeline(reduced).catch(() => undefined);
-    if (this.state.view === 'shaded') void this.gpu?.renderer.prepareReshade(reduced).catch(() => undefined);
+    await Promise.all([
+      renderer?.preparePipeline(reduced),
+      this.state.view === 'shaded' ? renderer?.prepareReshade(reduced) : undefined,
+    ]);
   }
 
   /**

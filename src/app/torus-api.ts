@@ -29,6 +29,8 @@ export interface TorusAppApi {
   readonly debug: {
     frameCount(): number;
     idle(): boolean;
+    /** Whether building ahead (app/build-ahead.ts) has something left to build for the state on show. */
+    buildingAhead(): boolean;
     loopQuality(): { scale: number; antialias: boolean };
     /** TorusApp.loopFrame, its state as URL text. */
     loopFrame(): Promise<Pixels & { state: Record<string, string> }>;
@@ -88,6 +90,7 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
     debug: {
       frameCount: () => app.scene.frameCount,
       idle: () => app.scene.idle,
+      buildingAhead: () => app.scene.buildingAhead,
       loopQuality: () => ({ ...app.scene.loopQuality }),
       loopFrame: async () => {
         await ready;

@@ -1,19 +1,21 @@
 // Parameters of the page, outside the scene state: the inspector's place in a link, `inspect=fx,fy`,
-// fractions (0 to 1) of the canvas's width and height, and `embed=1`, the picture alone for an
-// iframe; read with the contract's rules (Number() of the trimmed text). torusApp.state() leaves
-// them out; the address carries them, Copy link the inspector's while it is open. Converts between
-// a fraction and the drawing-buffer pixel it falls in.
+// fractions (0 to 1) of the canvas's width and height, `embed=1`, the picture alone for an
+// iframe, and `ahead=0`, which builds nothing ahead in idle time (app/build-ahead.ts); read with
+// the contract's rules (Number() of the trimmed text). torusApp.state() leaves them out; the
+// address carries them, Copy link the inspector's while it is open. Converts between a fraction
+// and the drawing-buffer pixel it falls in.
 
 export type Fraction = readonly [fx: number, fy: number];
 
 export const INSPECT_PARAM = 'inspect';
 export const EMBED_PARAM = 'embed';
+export const AHEAD_PARAM = 'ahead';
 
 /** Names the scene's parser leaves to the page: never warned about as unknown, never in state(). */
-export const PAGE_PARAM_NAMES: readonly string[] = [INSPECT_PARAM, EMBED_PARAM];
+export const PAGE_PARAM_NAMES: readonly string[] = [INSPECT_PARAM, EMBED_PARAM, AHEAD_PARAM];
 
-/** `embed=`'s value: true for 1 (the picture alone), false for 0, a reason for anything else. */
-export function parseEmbed(text: string): boolean | string {
+/** A switch's value (`embed=`, `ahead=`): true for 1, false for 0, a reason for anything else. */
+export function parsePageSwitch(text: string): boolean | string {
   const value = text.trim() === '' ? Number.NaN : Number(text.trim());
   return value === 1 || (value === 0 ? false : 'must be 1 or 0');
 }

@@ -25,6 +25,8 @@ export interface OpenOptions {
   readonly waitReady?: boolean;
   /** Console errors the test provokes on purpose, known before navigation. */
   readonly expectedConsole?: readonly RegExp[];
+  /** Build ahead in idle time (default true, as shipped); false opens the page with `ahead=0`. */
+  readonly buildAhead?: boolean;
   /** Runs before navigation (request interception, emulation, scripts for the new document). */
   readonly beforeNavigation?: (page: Page) => Promise<void>;
 }
@@ -93,7 +95,8 @@ export class AppBrowser {
       if (!expected.some((pattern) => pattern.test(text))) problems.push(`console error: ${text}`);
     });
     await options.beforeNavigation?.(page);
-    await page.goto(this.url(query), { waitUntil: 'load' });
+    const ahead = options.buildAhead === false ? 'ahead=0' : '';
+    await page.goto(this.url([query, ahead].filter(Boolean).join('&')), { waitUntil: 'load' });
     if (options.waitReady !== false) {
       await page.evaluate(() => window.torusApp.ready);
       const canvas = await page.$eval('#view', (c) => [

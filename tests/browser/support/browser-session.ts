@@ -51,8 +51,9 @@ export class BrowserSession extends AppBrowser {
     return new BrowserSession(await AppBrowser.launch(options));
   }
 
+  /** Test pages build nothing ahead unless a test asks (idle-time building would load the suite's machine). */
   override async open(query = '', options: OpenOptions = {}): Promise<AppPage> {
-    const app = await super.open(query, options);
+    const app = await super.open(query, { buildAhead: false, ...options });
     watched.push({ app, reported: 0 });
     return app;
   }

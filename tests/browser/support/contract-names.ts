@@ -51,4 +51,4 @@ export const PARAMETER_NAMES: readonly string[] = [
 ];
 
 /** Parameters of the page rather than the scene (the ray inspector's point, embed): never in state(). */
-export const PAGE_NAMES: readonly string[] = ['inspect', 'embed'];
+export const PAGE_NAMES: readonly string[] = ['inspect', 'embed', 'ahead'];

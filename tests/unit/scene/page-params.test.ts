@@ -8,7 +8,7 @@ import {
   formatFraction,
   fractionOf,
   fractionParams,
-  parseEmbed,
+  parsePageSwitch,
   parseFraction,
   pixelAt,
 } from '../../../src/scene/page-params';
@@ -47,10 +47,10 @@ describe('inspect=fx,fy', () => {
 
 describe('embed=1', () => {
   it('takes 1 and 0 as numbers are read, and gives a reason for anything else', () => {
-    for (const on of ['1', ' 1 ', '1.0', '1e0']) expect(parseEmbed(on), on).toBe(true);
-    for (const off of ['0', ' 0', '-0', '0x0']) expect(parseEmbed(off), off).toBe(false);
+    for (const on of ['1', ' 1 ', '1.0', '1e0']) expect(parsePageSwitch(on), on).toBe(true);
+    for (const off of ['0', ' 0', '-0', '0x0']) expect(parsePageSwitch(off), off).toBe(false);
     for (const bad of ['', ' ', 'yes', 'true', '2', 'NaN', '1,1']) {
-      expect(parseEmbed(bad), bad).toBe('must be 1 or 0');
+      expect(parsePageSwitch(bad), bad).toBe('must be 1 or 0');
     }
   });
 

@@ -1,0 +1,79 @@
+// Building ahead (src/app/build-ahead.ts): once the picture is still, the variants one control's
+// change away are built in idle time, so that the first use of Texture, Shadows, Highlights,
+// Anti-aliasing, a filter, a view or a tube across the field switch builds no pipeline; while the
+// picture moves nothing is built; `ahead=0` builds nothing.
+
+import type { Page } from 'puppeteer-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { BrowserSession } from './support/browser-session';
+import { countGpuObjects, gpuCounts } from './support/gpu-objects';
+import { waitForFrames, waitInPage } from './support/waits';
+
+let session: BrowserSession;
+beforeAll(async () => {
+  session = await BrowserSession.start();
+});
+afterAll(async () => session?.close());
+
+const pipelines = async (page: Page) => (await gpuCounts(page)).createRenderPipelineAsync ?? 0;
+const builtAhead = (page: Page) =>
+  waitInPage(page, 'building ahead to finish', () => !window.torusApp.debug.buildingAhead(), [], 240_000);
+const frameCount = (page: Page) => page.evaluate(() => window.torusApp.debug.frameCount());
+
+/** One change of each control that picks a variant, and the value it goes back to. */
+const CHANGES: [string, Record<string, string>, Record<string, string>][] = [
+  ['Texture off', { texture: '0' }, { texture: '1' }],
+  ['Shadows off', { shadows: '0' }, { shadows: '1' }],
+  ['Highlights off', { specular: '0' }, { specular: '1' }],
+  ['Anti-aliasing off', { aa: '0' }, { aa: '1' }],
+  ['Filtering linear', { filter: 'linear' }, { filter: 'nearest' }],
+  ['Filtering anisotropic', { filter: 'anisotropic' }, { filter: 'nearest' }],
+  ...['normal', 'mask', 'uv', 'depth', 'shadow'].map(
+    (view): [string, Record<string, string>, Record<string, string>] => [`View ${view}`, { view }, { view: 'shaded' }],
+  ),
+  ['r/R 0.01, a thin tube', { r: '0.01' }, { r: '0.4' }],
+  ['r/R 1.5, a spindle', { r: '1.5' }, { r: '0.4' }],
+];
+
+describe('building ahead', () => {
+  it('builds, while the picture is still, every variant one change away: their first use builds nothing', async () => {
+    const { page } = await session.open('animate=0&size=96x72', {
+      buildAhead: true,
+      beforeNavigation: countGpuObjects,
+    });
+    await builtAhead(page);
+    const before = await pipelines(page);
+    const built: string[] = [];
+    for (const [name, change, back] of CHANGES) {
+      const start = await pipelines(page);
+      await page.evaluate((c) => window.torusApp.set(c), change);
+      await page.evaluate(() => window.torusApp.frame());
+      if ((await pipelines(page)) > start) built.push(name);
+      await page.evaluate((c) => window.torusApp.set(c), back);
+      await page.evaluate(() => window.torusApp.frame());
+    }
+    expect(built).toEqual([]);
+    expect(await pipelines(page)).toBe(before);
+    await page.close();
+  });
+
+  it('builds nothing while the picture moves, and starts once it is paused', async () => {
+    const { page } = await session.open('size=96x72', { buildAhead: true, beforeNavigation: countGpuObjects });
+    // The loop's own pipelines (moving frames) are built after the first frame.
+    await waitForFrames(page, await frameCount(page), 20);
+    const moving = await pipelines(page);
+    await waitForFrames(page, await frameCount(page), 40);
+    expect(await pipelines(page)).toBe(moving);
+    expect(await page.evaluate(() => window.torusApp.debug.buildingAhead())).toBe(true);
+    await page.click('#pause');
+    await builtAhead(page);
+    expect(await pipelines(page)).toBeGreaterThan(moving);
+    await page.close();
+  });
+
+  it('has nothing to build with ahead=0', async () => {
+    const { page } = await session.open('animate=0&size=96x72');
+    expect(await page.evaluate(() => window.torusApp.debug.buildingAhead())).toBe(false);
+    await page.close();
+  });
+});
