@@ -240,12 +240,19 @@ try {
     );
   }
 
-  const firstUse = quick ? [] : await measureFirstUse(session);
-  if (!quick) {
+  const firstUses = quick ? null : await measureFirstUse(session);
+  const firstUse = firstUses?.uses ?? [];
+  if (firstUses) {
     console.log(
       "\nA control's first use (the full run only): set() to the end of the first frame showing it, 944×750, time frozen, page open 10 s;",
     );
-    console.log('against the same change made again. Target: first ≤ again + 100 ms.\n');
+    console.log('against the same change made again. Target: first ≤ again + 100 ms.');
+    const built = firstUses.builtAheadSeconds;
+    console.log(
+      built === null
+        ? 'Building ahead had not finished 10 s after the page was ready.\n'
+        : `Building ahead finished ${built.toFixed(1)} s after the page was ready.\n`,
+    );
     console.log('| change | first ms | again ms | first − again |');
     console.log('|---|---:|---:|---:|');
     for (const u of firstUse) {

@@ -1,6 +1,7 @@
 // A control's first use against the same change made again: from set() to the end of the first
 // frame that shows it (torusApp.frame(), which waits for the change's pipelines), time frozen,
-// the page open 10 s first. Each change is made, undone, then made again.
+// the page open 10 s first (building ahead has that long). Each change is made, undone, then made
+// again.
 
 import type { AppBrowser } from '../../tools/browser/app-browser';
 
@@ -29,10 +30,22 @@ export interface FirstUse {
   readonly againMs: number;
 }
 
+export interface FirstUses {
+  readonly uses: FirstUse[];
+  /** Seconds from the page's ready to the end of building ahead; null if it had not ended by the first change. */
+  readonly builtAheadSeconds: number | null;
+}
+
 /** Every change in one fresh page at 944×750 (the desktop picture), time frozen. */
-export async function measureFirstUse(session: AppBrowser): Promise<FirstUse[]> {
+export async function measureFirstUse(session: AppBrowser): Promise<FirstUses> {
   const app = await session.open('size=944x750&animate=0&spinAxis=torus', { width: 1280, height: 800 });
-  await new Promise((done) => setTimeout(done, 10_000));
+  const opened = Date.now();
+  let builtAheadSeconds: number | null = null;
+  while (Date.now() - opened < 10_000) {
+    await new Promise((done) => setTimeout(done, 100));
+    if (builtAheadSeconds === null && !(await app.page.evaluate(() => window.torusApp.debug.buildingAhead())))
+      builtAheadSeconds = (Date.now() - opened) / 1000;
+  }
   const times = (await app.page.evaluate(
     `(async (changes) => {
       const t = window.torusApp;
@@ -55,5 +68,5 @@ export async function measureFirstUse(session: AppBrowser): Promise<FirstUse[]> 
   )) as FirstUse[];
   if (app.problems.length > 0) throw new Error(app.problems.join('\n'));
   await app.page.close();
-  return times;
+  return { uses: times, builtAheadSeconds };
 }
