@@ -276,12 +276,16 @@ export class GpuScene {
     });
   }
 
-  /** Runs `task` on the GPU session in turn with the frames (after any device rebuild). */
+  /**
+   * Runs `task` on the GPU session in turn with the frames (after any device rebuild); the canvas
+   * gets its still buffer back first unless `onCanvas` is false (a task that draws nothing there).
+   */
   withGpu<T>(
     task: (gpu: GpuSession, state: SceneState, seconds: number, canvas: HTMLCanvasElement) => Promise<T>,
+    { onCanvas = true }: { onCanvas?: boolean } = {},
   ): Promise<T> {
     return this.enqueue(() => {
-      this.sizer?.present(1);
+      if (onCanvas) this.sizer?.present(1);
       return task(this.ready(), this.state, this.source.seconds(), this.canvas);
     });
   }

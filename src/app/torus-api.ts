@@ -125,16 +125,19 @@ export function createTorusApi(app: TorusApp, ready: Promise<void>): TorusAppApi
       },
       shaderErrors: async (parts) => {
         const { diagnosticsOf } = await diagnostics();
-        return app.scene.withGpu((gpu) => diagnosticsOf(gpu).shaderErrors(parts));
+        return app.scene.withGpu((gpu) => diagnosticsOf(gpu).shaderErrors(parts), { onCanvas: false });
       },
       buildVariants: async (variants) => {
         await ready;
-        return app.scene.withGpu(async (gpu) => {
-          for (const variant of variants) {
-            await gpu.renderer.preparePipeline(variant);
-            if (variant.view === 'shaded' && !variant.aa) await gpu.renderer.prepareReshade(variant);
-          }
-        });
+        return app.scene.withGpu(
+          async (gpu) => {
+            for (const variant of variants) {
+              await gpu.renderer.preparePipeline(variant);
+              if (variant.view === 'shaded' && !variant.aa) await gpu.renderer.prepareReshade(variant);
+            }
+          },
+          { onCanvas: false },
+        );
       },
     },
   };

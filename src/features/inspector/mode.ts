@@ -15,7 +15,11 @@ import type { InspectorPanel } from './panel';
 export interface InspectedApp extends AppEvents {
   getState(): SceneState;
   set(params: Record<string, string>): Promise<void>;
-  readonly scene: { inspect(x: number, y: number): Promise<RayInspection> };
+  readonly scene: {
+    inspect(x: number, y: number): Promise<RayInspection>;
+    /** The still picture's drawing buffer (a moving one may be presented smaller). */
+    readonly drawingSize: { readonly width: number; readonly height: number };
+  };
 }
 
 export interface InspectModeElements {
@@ -125,7 +129,7 @@ export class InspectMode {
   tapAt(x: number, y: number): void {
     const box = this.elements.canvas.getBoundingClientRect();
     if (box.width === 0 || box.height === 0) return;
-    const { width, height } = this.elements.canvas;
+    const { width, height } = this.app.scene.drawingSize;
     const pixel = pixelAt([(x - box.left) / box.width, (y - box.top) / box.height], width, height);
     this.crosshairPoint = fractionOf(pixel, width, height);
     this.pick(this.crosshairPoint);
@@ -133,24 +137,24 @@ export class InspectMode {
 
   /** Moves the keyboard crosshair by (dx, dy) steps, within the canvas. */
   moveCrosshair(dx: number, dy: number, far: boolean): void {
-    const { canvas } = this.elements;
-    const perCss = canvas.width / Math.max(1, canvas.clientWidth);
+    const { width, height } = this.app.scene.drawingSize;
+    const perCss = width / Math.max(1, this.elements.canvas.clientWidth);
     const step = Math.max(1, Math.round((far ? CROSSHAIR_FAR_STEP : CROSSHAIR_STEP) * perCss));
     const [x, y] = this.crosshair();
     const clamp = (v: number, size: number) => Math.min(size - 1, Math.max(0, v));
-    const moved: [number, number] = [clamp(x + dx * step, canvas.width), clamp(y + dy * step, canvas.height)];
-    this.crosshairPoint = fractionOf(moved, canvas.width, canvas.height);
+    const moved: [number, number] = [clamp(x + dx * step, width), clamp(y + dy * step, height)];
+    this.crosshairPoint = fractionOf(moved, width, height);
     this.place();
   }
 
   inspectCrosshair(): void {
-    const { width, height } = this.elements.canvas;
+    const { width, height } = this.app.scene.drawingSize;
     this.pick(fractionOf(this.crosshair(), width, height));
   }
 
   /** The crosshair's pixel: where it was moved, else the inspected point, else the centre. */
   private crosshair(): [number, number] {
-    const { width, height } = this.elements.canvas;
+    const { width, height } = this.app.scene.drawingSize;
     return pixelAt(this.crosshairPoint ?? this.point ?? [0.5, 0.5], width, height);
   }
 
@@ -181,7 +185,7 @@ export class InspectMode {
     const point = this.point;
     if (!this.on || !point) return;
     const request = ++this.latest;
-    const { width, height } = this.elements.canvas;
+    const { width, height } = this.app.scene.drawingSize;
     const [x, y] = pixelAt(point, width, height);
     try {
       const inspection = await this.app.scene.inspect(x, y);
