@@ -5,6 +5,8 @@
 
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { parseQuery } from '../../src/scene/params';
+import { shaderVariant, variantKey } from '../../src/scene/shader-variant';
 import { BrowserSession } from './support/browser-session';
 import { countGpuObjects, gpuCounts } from './support/gpu-objects';
 import { waitForFrames, waitInPage } from './support/waits';
@@ -14,6 +16,28 @@ beforeAll(async () => {
   session = await BrowserSession.start();
 });
 afterAll(async () => session?.close());
+
+/** Records the label of every render pipeline the page builds (they name their variant). */
+async function recordPipelines(page: Page): Promise<void> {
+  await countGpuObjects(page);
+  await page.evaluateOnNewDocument(() => {
+    const labels: string[] = [];
+    (window as unknown as { pipelineLabels: string[] }).pipelineLabels = labels;
+    // eslint-disable-next-line @typescript-eslint/unbound-method -- the wrapper calls it with its own `this`
+    const build = GPUDevice.prototype.createRenderPipelineAsync;
+    GPUDevice.prototype.createRenderPipelineAsync = function (this: GPUDevice, descriptor) {
+      labels.push(descriptor.label ?? '');
+      return build.call(this, descriptor);
+    };
+  });
+}
+const pipelineLabels = (page: Page) =>
+  page.evaluate(() => [...(window as unknown as { pipelineLabels: string[] }).pipelineLabels]);
+/** The variant the page's state draws, as the pipelines' labels name it. */
+const shownVariant = async (page: Page) =>
+  variantKey(
+    shaderVariant(parseQuery(new URLSearchParams(await page.evaluate(() => window.torusApp.state())).toString()).state),
+  );
 
 const pipelines = async (page: Page) => (await gpuCounts(page)).createRenderPipelineAsync ?? 0;
 const builtAhead = (page: Page) =>
@@ -39,21 +63,22 @@ describe('building ahead', () => {
   it('builds, while the picture is still, every variant one change away: their first use builds nothing', async () => {
     const { page } = await session.open('animate=0&size=96x72', {
       buildAhead: true,
-      beforeNavigation: countGpuObjects,
+      beforeNavigation: recordPipelines,
     });
     await builtAhead(page);
-    const before = await pipelines(page);
     const built: string[] = [];
     for (const [name, change, back] of CHANGES) {
-      const start = await pipelines(page);
+      const before = (await pipelineLabels(page)).length;
       await page.evaluate((c) => window.torusApp.set(c), change);
       await page.evaluate(() => window.torusApp.frame());
-      if ((await pipelines(page)) > start) built.push(name);
+      // Building ahead may go on from the new state in a quiet moment: only the shown variant's count.
+      const key = await shownVariant(page);
+      const labels = (await pipelineLabels(page)).slice(before);
+      if (labels.some((label) => label.endsWith(`(${key})`))) built.push(`${name}: ${key}`);
       await page.evaluate((c) => window.torusApp.set(c), back);
       await page.evaluate(() => window.torusApp.frame());
     }
     expect(built).toEqual([]);
-    expect(await pipelines(page)).toBe(before);
     await page.close();
   });
 
