@@ -378,12 +378,13 @@ export class GpuScene {
     });
   }
 
-  /** Loads the built-in patterns into the library, so that choosing one waits for no download. */
+  /** Loads the built-in patterns and binds each with the filter in use, so that choosing one waits for neither. */
   private async loadPatterns(): Promise<void> {
     for (const name of BUILT_IN_PATTERNS) {
       const gpu = this.gpu;
       if (!gpu) return;
-      await this.patterns.texture(gpu.uploader, name);
+      const { texture } = await this.patterns.texture(gpu.uploader, name);
+      gpu.renderer.prepareTexture(texture, this.state.filter);
     }
   }
 
