@@ -247,11 +247,9 @@ try {
       "\nA control's first use (the full run only): set() to the end of the first frame showing it, 944×750, time frozen, page open 10 s;",
     );
     console.log('against the same change made again. Target: first ≤ again + 100 ms.');
-    const built = firstUses.builtAheadSeconds;
+    const built = firstUses.builtAheadSeconds.map((s) => (s === null ? 'not within 10 s' : `${s.toFixed(1)} s`));
     console.log(
-      built === null
-        ? 'Building ahead had not finished 10 s after the page was ready.\n'
-        : `Building ahead finished ${built.toFixed(1)} s after the page was ready.\n`,
+      `Medians of ${firstUses.builtAheadSeconds.length} fresh pages; building ahead finished after ready in ${built.join(', ')}.\n`,
     );
     console.log('| change | first ms | again ms | first − again |');
     console.log('|---|---:|---:|---:|');

@@ -1,7 +1,7 @@
 // A control's first use against the same change made again: from set() to the end of the first
 // frame that shows it (torusApp.frame(), which waits for the change's pipelines), time frozen,
 // the page open 10 s first (building ahead has that long). Each change is made, undone, then made
-// again.
+// again; in each of PAGES fresh pages (each a device of its own), and the medians reported.
 
 import type { AppBrowser } from '../../tools/browser/app-browser';
 
@@ -31,13 +31,34 @@ export interface FirstUse {
 }
 
 export interface FirstUses {
+  /** Per change, the medians over the pages. */
   readonly uses: FirstUse[];
-  /** Seconds from the page's ready to the end of building ahead; null if it had not ended by the first change. */
-  readonly builtAheadSeconds: number | null;
+  /** Per page, seconds from its ready to the end of building ahead; null where it had not ended by the first change. */
+  readonly builtAheadSeconds: (number | null)[];
+}
+
+/** Pages measured: a first use happens once per page, and one sample varies by 100 ms or more. */
+export const PAGES = 3;
+
+const median = (values: number[]): number => {
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted[Math.floor(sorted.length / 2)] ?? Number.NaN;
+};
+
+/** Every change in PAGES fresh pages; the medians of first and again per change. */
+export async function measureFirstUse(session: AppBrowser): Promise<FirstUses> {
+  const pages: { uses: FirstUse[]; builtAheadSeconds: number | null }[] = [];
+  for (let k = 0; k < PAGES; k++) pages.push(await measureOnePage(session));
+  const uses = CHANGES.map(({ name }, i) => ({
+    name,
+    firstMs: median(pages.map((page) => page.uses[i]?.firstMs ?? Number.NaN)),
+    againMs: median(pages.map((page) => page.uses[i]?.againMs ?? Number.NaN)),
+  }));
+  return { uses, builtAheadSeconds: pages.map((page) => page.builtAheadSeconds) };
 }
 
 /** Every change in one fresh page at 944×750 (the desktop picture), time frozen. */
-export async function measureFirstUse(session: AppBrowser): Promise<FirstUses> {
+async function measureOnePage(session: AppBrowser): Promise<{ uses: FirstUse[]; builtAheadSeconds: number | null }> {
   const app = await session.open('size=944x750&animate=0&spinAxis=torus', { width: 1280, height: 800 });
   const opened = Date.now();
   let builtAheadSeconds: number | null = null;
