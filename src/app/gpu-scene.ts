@@ -120,10 +120,11 @@ export class GpuScene {
     performance.mark('torus:pattern');
   }
 
-  /** After the first frame: the loop draws on while animating, and its reduced pipeline is built. */
+  /** After the first frame: while animating, the loop draws on and its moving frames' pipelines are built. */
   startLoop(): void {
     this.quality.useRatio(this.ladderRatio());
-    if (this.state.animate) this.requestRender();
+    if (!this.state.animate) return;
+    this.requestRender();
     this.prepareLoopPipelines();
   }
 
@@ -144,9 +145,10 @@ export class GpuScene {
     await Promise.all(waits);
     this.prepareCanvasTargets();
     this.requestRender();
-    // A still picture's change is drawn first; building ahead prepares its moving frames after.
+    // The moving frames' pipelines are built now only while animating; for a still picture,
+    // building ahead builds them after (with ahead=0, a still picture's moving frames are full).
     const resumed = next.animate && !previous.animate;
-    if ((variantChanged || resumed) && (next.animate || !this.ahead)) this.prepareLoopPipelines();
+    if ((variantChanged || resumed) && next.animate) this.prepareLoopPipelines();
   }
 
   /** Decodes a user's image into a pattern of the library (after any device rebuild). */
@@ -312,7 +314,7 @@ export class GpuScene {
     this.events.emit({ kind: 'notice', message: 'The GPU was reset; the picture has been restored.' });
     this.ahead?.forget();
     this.requestRender();
-    this.prepareLoopPipelines();
+    if (this.state.animate) this.prepareLoopPipelines();
   }
 
   private ready(): GpuSession {
