@@ -167,13 +167,15 @@ describe('desktop, 1280 × 800', () => {
 
   it('toggles fullscreen on the whole page, panel included', async () => {
     expect(await page.$eval('#fullscreen', (b) => (b as HTMLElement).hidden)).toBe(false);
+    // The button follows the document's fullscreenchange event, which comes after the element changes.
+    const pressed = (value: string) => document.querySelector('#fullscreen')?.getAttribute('aria-pressed') === value;
     await page.click('#fullscreen');
     await waitInPage(page, 'fullscreen', () => document.fullscreenElement === document.documentElement, []);
-    expect(await page.$eval('#fullscreen', (b) => b.getAttribute('aria-pressed'))).toBe('true');
+    await waitInPage(page, 'the button pressed', pressed, ['true']);
     expect(await page.$eval('#panel', (p) => p.getBoundingClientRect().width > 0)).toBe(true);
     await page.click('#fullscreen');
     await waitInPage(page, 'fullscreen to end', () => document.fullscreenElement === null, []);
-    expect(await page.$eval('#fullscreen', (b) => b.getAttribute('aria-pressed'))).toBe('false');
+    await waitInPage(page, 'the button released', pressed, ['false']);
   });
 
   it('sets the animated time by typing and dragging; Play goes on from there', async () => {
