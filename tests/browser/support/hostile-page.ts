@@ -6,7 +6,7 @@ import type { Page } from 'puppeteer-core';
 import type { AppPage } from './browser-session';
 import type { HostileSet } from './hostile-params';
 import { HOSTILE_MARKER } from './hostile-values';
-import { assertNotBlank, readCanvas } from './images';
+import { assertNotBlank, readCanvas, type Image } from './images';
 import { markupReport } from './markup-guard';
 import { fixedSize, stateViolations, type ReportedState } from './valid-state';
 
@@ -82,13 +82,23 @@ export async function pictureProblems(
     tiltSpeed: '0',
   };
   if (Number(state.r) < 0.05 * R) framing.r = String(0.4 * R);
-  if (image.width < MIN_PICTURE_SIDE || image.height < MIN_PICTURE_SIDE) framing.size = '48x48';
-  const framed = await page.evaluate(async (params) => {
-    await window.torusApp.set(params);
-    return window.torusApp.state();
-  }, framing);
+  const sliver = (picture: Image) => picture.width < MIN_PICTURE_SIDE || picture.height < MIN_PICTURE_SIDE;
+  if (sliver(image)) framing.size = '48x48';
+  const frame = () =>
+    page.evaluate(async (params) => {
+      await window.torusApp.set(params);
+      return window.torusApp.state();
+    }, framing);
+  let framed = await frame();
+  let picture = await readCanvas(page);
+  // Controls built after the first frame can leave a small window's canvas a sliver by now.
+  if (sliver(picture) && framing.size === undefined) {
+    framing.size = '48x48';
+    framed = await frame();
+    picture = await readCanvas(page);
+  }
   try {
-    assertNotBlank(await readCanvas(page));
+    assertNotBlank(picture);
   } catch (error) {
     problems.push(`framed with ${JSON.stringify(framing)}: ${(error as Error).message}`);
   }
