@@ -1,9 +1,10 @@
 // The one rule for a value typed into a field: it is checked as it is typed (the field marked
 // aria-invalid, the reason and a valid suggestion under it at once, through aria-describedby),
 // applied on Enter or when the field loses focus if it is valid, and Esc puts back the last good
-// value; a value set elsewhere follows into the field unless it is being edited. Whatever depends
-// on it (a note, a Save button) follows every keystroke through `onCheck`. An invalid value is
-// never applied and never lost: it stays in the field to be fixed.
+// value; a value set elsewhere follows into the field, or while it has focus once it loses it
+// unedited (a slider dragged after typing shows its value). Whatever depends on it (a note, a Save
+// button) follows every keystroke through `onCheck`. An invalid value is never applied and never
+// lost: it stays in the field to be fixed.
 
 /** What a field's text means: a value (and its text as the field should show it), or why not. */
 export type Checked<T> =
@@ -23,6 +24,8 @@ export class TypedField<T> {
   private readonly reason = document.createElement('span');
   private readonly suggest = document.createElement('button');
   private suggestion: string | null = null;
+  /** A value set elsewhere while the field had focus: shown when the field loses focus unedited. */
+  private followed: string | null = null;
 
   /** `message` is the element under the field that shows why a value cannot be used. */
   constructor(
@@ -43,7 +46,12 @@ export class TypedField<T> {
     const ids = new Set([...(described ? described.split(' ') : []), message.id]);
     input.setAttribute('aria-describedby', [...ids].join(' '));
     input.addEventListener('input', () => this.check());
-    input.addEventListener('blur', () => this.commit());
+    input.addEventListener('blur', () => {
+      const applied = this.commit();
+      const followed = this.followed;
+      this.followed = null;
+      if (!applied && followed !== null && this.current.ok) this.adopt(followed);
+    });
     input.addEventListener('keydown', (event) => {
       if (event.key === 'Enter') this.commit();
       else if (event.key === 'Escape') this.restore();
@@ -63,9 +71,19 @@ export class TypedField<T> {
     return this.good.value;
   }
 
-  /** A value set elsewhere (a slider, the animation): shown, unless the field is being edited or holds a problem. */
+  /**
+   * A value set elsewhere (a slider, the animation): shown, unless the field holds a problem; while
+   * the field has focus, kept until it loses it.
+   */
   follow(text: string): void {
-    if (document.activeElement === this.input || !this.current.ok) return;
+    if (document.activeElement === this.input || !this.current.ok) {
+      this.followed = text;
+      return;
+    }
+    this.adopt(text);
+  }
+
+  private adopt(text: string): void {
     const checked = this.rule.check(text);
     if (!checked.ok) return;
     this.good = checked;
@@ -87,14 +105,19 @@ export class TypedField<T> {
     this.show(this.rule.check(this.input.value));
   }
 
-  private commit(): void {
+  /** Applies the field's text where it is valid and new; whether it was applied. */
+  private commit(): boolean {
     const checked = this.rule.check(this.input.value);
-    if (!checked.ok) return this.show(checked);
+    if (!checked.ok) {
+      this.show(checked);
+      return false;
+    }
     this.input.value = checked.text;
     const changed = checked.text !== this.good.text;
     this.good = checked;
     this.show(checked);
     if (changed) this.rule.apply(checked.value);
+    return changed;
   }
 
   private restore(): void {

@@ -187,8 +187,9 @@ describe('desktop, 1280 × 800', () => {
     expect(await fieldValue(page, '#setting-spin-at-zero-value')).toBe('20');
     // The address carries the pose of that time: opened, it shows the same picture at its time 0.
     await waitInPage(page, 'the address to carry the pose', () => /[?&]spin=140(&|$)/.test(location.search), []);
-    // The track spans one turn at 24°/s, 15 s: its middle is 7.5 s. Under load Chromium has put
-    // the thumb a sixth of the track off the click, so the time is held to where the thumb went.
+    // The track spans one turn at 24°/s, 15 s: its middle is 7.5 s. Where the thumb lands is the
+    // browser's part; the app's is the time it makes of the thumb's place, held exactly. The field
+    // had focus until the click, and shows the time set meanwhile once it loses it.
     await page.$eval('#setting-time', (slider) => {
       slider.scrollIntoView({ block: 'center' });
       const input = slider as HTMLInputElement;
@@ -218,6 +219,24 @@ describe('desktop, 1280 × 800', () => {
     expect(later).toBeGreaterThan(dragged);
     expect(Math.abs(wrapDegrees(Number(state.spin) - (50 + 24 * later)))).toBeLessThan(0.2);
     expect(await fieldValue(page, '#setting-spin-at-zero-value')).toBe('50');
+  });
+
+  it('shows a time set while its field has focus once the field loses it, before any frame', async () => {
+    // All in one task: no frame comes between the input and the blur to bring the time in.
+    const [heldWhileFocused, shown, expected] = await page.evaluate((steps) => {
+      const field = document.querySelector('#setting-time-value') as HTMLInputElement;
+      const slider = document.querySelector('#setting-time') as HTMLInputElement;
+      const before = field.value;
+      const turn = Math.floor(Number(before) / 15) * 15;
+      field.focus();
+      slider.value = String(steps / 4);
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      const held = field.value === before;
+      field.blur();
+      return [held, field.value, (turn + 3.75).toFixed(2)];
+    }, STEPS);
+    expect(heldWhileFocused).toBe(true);
+    expect(shown).toBe(expected);
   });
 
   it('passes axe with the new controls shown', async () => {
