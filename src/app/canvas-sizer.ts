@@ -63,14 +63,16 @@ export class CanvasSizer {
     return this.still ?? { width: this.canvas.width, height: this.canvas.height };
   }
 
-  /** Presents the buffer at `scale` of the still size per axis (1: the still size; a fixed size stays). */
-  present(scale: number): void {
+  /** The buffer presented at `scale` of the still size per axis (1: the still size; a fixed size stays). */
+  presentedSize(scale: number): CanvasSize {
     const { width, height } = this.stillSize;
     const factor = this.fixed ? 1 : Math.min(1, scale);
-    const presented = {
-      width: Math.max(1, Math.round(width * factor)),
-      height: Math.max(1, Math.round(height * factor)),
-    };
+    return { width: Math.max(1, Math.round(width * factor)), height: Math.max(1, Math.round(height * factor)) };
+  }
+
+  /** Presents the buffer at `scale` of the still size per axis (see presentedSize). */
+  present(scale: number): void {
+    const presented = this.presentedSize(scale);
     if (this.canvas.width === presented.width && this.canvas.height === presented.height) return;
     this.canvas.width = presented.width;
     this.canvas.height = presented.height;

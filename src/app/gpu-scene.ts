@@ -123,6 +123,7 @@ export class GpuScene {
   /** After the first frame: while animating, the loop draws on and its moving frames' pipelines are built. */
   startLoop(): void {
     this.quality.useRatio(this.ladderRatio());
+    this.prepareCanvasTargets();
     if (!this.state.animate) return;
     this.requestRender();
     this.prepareLoopPipelines();
@@ -419,14 +420,37 @@ export class GpuScene {
     return (window.devicePixelRatio || 1) * this.movingPresentation();
   }
 
-  /** The canvas's targets, made when its size or the view changes rather than in a frame. */
+  /**
+   * The share per side of the still buffer that a moving frame at `quality` is presented at: below
+   * full scale a canvas that fills its box is traced into a smaller buffer, which the compositor
+   * stretches (no upscale pass, and the presentation costs its pixels only); a fixed size is
+   * traced into a scaled target and stretched over its buffer instead.
+   */
+  private presentationAt(quality: LoopQuality): number {
+    return this.movingPresentation() * (this.state.size ? 1 : quality.scale);
+  }
+
+  /**
+   * The canvas's targets, made when its size or the view changes rather than in a frame: the still
+   * buffer's, and those of each smaller buffer a moving picture is presented at, or a fixed size's
+   * scaled target.
+   */
   private prepareCanvasTargets(): void {
+    const renderer = this.gpu?.renderer;
+    const sizer = this.sizer;
+    if (!renderer) return;
     const variant = shaderVariant(this.state);
+    const shaded = this.state.view === 'shaded';
     const { width, height } = this.drawingSize;
-    this.gpu?.renderer.prepareTargets(width, height, {
-      scaled: this.state.view === 'shaded',
-      antialias: variant.aa,
-    });
+    if (shaded && sizer) {
+      for (const quality of this.quality.levels) {
+        const size = sizer.presentedSize(this.presentationAt(quality));
+        if (size.width !== width || size.height !== height)
+          renderer.prepareTargets(size.width, size.height, { scaled: false, antialias: false });
+      }
+    }
+    // Last, so that the still buffer's targets are the latest kept.
+    renderer.prepareTargets(width, height, { scaled: shaded && this.state.size !== null, antialias: variant.aa });
   }
 
   /**
@@ -444,12 +468,17 @@ export class GpuScene {
     const texture = this.shown.texture;
     if (!texture) throw new Error('The renderer is not ready.');
     this.submittedFrames += 1;
-    this.sizer?.present(!options.asked && options.moving ? this.movingPresentation() : 1);
+    const moving = !options.asked && options.moving;
+    // What presenting smaller takes of the quality's scale is not traced smaller again.
+    const byBuffer = moving && !this.state.size ? options.quality.scale : 1;
+    this.sizer?.present(moving ? this.presentationAt(options.quality) : 1);
     this.presented = this.canvas.width / Math.max(1, this.drawingSize.width);
     // A smaller buffer keeps the still picture's camera: its fitted eye is the full buffer's.
     const shown = this.presented < 1 ? { ...this.state, eye: resolveEye(this.state, this.aspect) } : this.state;
     const scene = { state: shown, seconds: this.source.seconds(), canvas: this.canvas, texture };
-    const { readPixels, quality, moving } = options;
-    return drawCanvasFrame(gpu, scene, { readPixels, quality, moving, timed: options.asked || this.state.stats });
+    const quality = { ...options.quality, scale: options.quality.scale / byBuffer };
+    const { readPixels } = options;
+    const timed = options.asked || this.state.stats;
+    return drawCanvasFrame(gpu, scene, { readPixels, quality, moving: options.moving, timed });
   }
 }

@@ -69,6 +69,11 @@ export class QualityController {
     return this.ladder[this.level] ?? FULL_QUALITY;
   }
 
+  /** Every level of the ladder, full quality first. */
+  get levels(): readonly LoopQuality[] {
+    return this.ladder;
+  }
+
   /** The lowest quality the ladder goes to. */
   get lowest(): LoopQuality {
     return this.ladder[this.ladder.length - 1] ?? FULL_QUALITY;

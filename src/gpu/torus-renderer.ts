@@ -28,8 +28,11 @@ export interface EncodeOptions {
   readonly area?: PixelRect;
 }
 
-/** Sizes whose targets are kept, so that switching between a few sizes reuses them. */
-const KEPT_TARGET_SIZES = 3;
+/**
+ * Sizes whose targets are kept, so that switching between a few sizes reuses them: the still
+ * canvas, each smaller buffer a moving picture is presented at, and an off-screen picture's.
+ */
+const KEPT_TARGET_SIZES = 8;
 
 export class TorusRenderer {
   private readonly uniformBuffer: GPUBuffer;

@@ -115,38 +115,48 @@ describe('adaptive quality', () => {
     await page.close();
   });
 
-  it('at a device pixel ratio of 2 presents the moving picture at CSS resolution, and the still one at the full buffer', async () => {
-    // A small window: the drawing buffer of a still picture stays within this file's largest canvas.
-    const view = { width: 320, height: 300, deviceScaleFactor: 2 };
-    const { page } = await session.open('spinAxis=torus', view);
-    const buffer = () =>
-      page.$eval('#view', (c) => {
-        const canvas = c as HTMLCanvasElement;
-        const box = canvas.getBoundingClientRect();
-        return { width: canvas.width, height: canvas.height, cssWidth: box.width, cssHeight: box.height };
+  // Below full scale a canvas that fills its box is presented smaller while it moves; at a ratio of
+  // 2, at most at CSS resolution. The windows keep the still buffer within this file's largest
+  // canvas; at ratio 1 that is still too large for 30 fps here.
+  for (const { ratio, view, query } of [
+    { ratio: 1, view: { width: 700, height: 500, deviceScaleFactor: 1 }, query: 'spinAxis=world' },
+    { ratio: 2, view: { width: 320, height: 300, deviceScaleFactor: 2 }, query: 'spinAxis=torus' },
+  ]) {
+    it(`at a device pixel ratio of ${ratio} presents a moving picture below full scale as a smaller buffer, and the still one at the full buffer`, async () => {
+      const { page } = await session.open(query, view);
+      const buffer = () =>
+        page.$eval('#view', (c) => {
+          const canvas = c as HTMLCanvasElement;
+          const box = canvas.getBoundingClientRect();
+          return { width: canvas.width, height: canvas.height, cssWidth: box.width, cssHeight: box.height };
+        });
+      await waitInPage(
+        page,
+        'a loop frame presented at most at CSS resolution, below full scale',
+        (most: number) => {
+          const canvas = document.querySelector<HTMLCanvasElement>('#view')!;
+          const css = canvas.getBoundingClientRect().width;
+          return canvas.width <= css * most + 1 && canvas.width < css * window.devicePixelRatio - 1;
+        },
+        [ratio === 1 ? 0.99 : 1],
+      );
+      // A copy of a moving frame is stretched to the still picture's buffer.
+      const copy = await page.evaluate(async () => {
+        const frame = await window.torusApp.debug.loopFrame();
+        return [frame.width, frame.height];
       });
-    await waitInPage(
-      page,
-      'a loop frame presented at CSS resolution',
-      () => {
-        const canvas = document.querySelector<HTMLCanvasElement>('#view')!;
-        return Math.abs(canvas.width - canvas.getBoundingClientRect().width) <= 1;
-      },
-      [],
-    );
-    // A copy of a moving frame is stretched to the still picture's buffer.
-    const copy = await page.evaluate(async () => {
-      const frame = await window.torusApp.debug.loopFrame();
-      return [frame.width, frame.height];
+      await page.click('#pause');
+      await waitForIdle(page);
+      const still = await buffer();
+      expect([still.width, still.height]).toEqual([
+        Math.round(still.cssWidth * ratio),
+        Math.round(still.cssHeight * ratio),
+      ]);
+      expect(copy).toEqual([still.width, still.height]);
+      expect(await loopQuality(page)).toEqual({ scale: 1, antialias: true });
+      await page.close();
     });
-    await page.click('#pause');
-    await waitForIdle(page);
-    const still = await buffer();
-    expect([still.width, still.height]).toEqual([Math.round(still.cssWidth * 2), Math.round(still.cssHeight * 2)]);
-    expect(copy).toEqual([still.width, still.height]);
-    expect(await loopQuality(page)).toEqual({ scale: 1, antialias: true });
-    await page.close();
-  });
+  }
 
   it('never reduces a debug view', async () => {
     await app.page.bringToFront();
