@@ -116,10 +116,10 @@ describe('adaptive quality', () => {
   });
 
   // Below full scale a canvas that fills its box is presented smaller while it moves; at a ratio of
-  // 2, at most at CSS resolution. The windows keep the still buffer within this file's largest
-  // canvas; at ratio 1 that is still too large for 30 fps here.
+  // 2, at most at CSS resolution. At ratio 1, the desktop's canvas: a vertical spin traced at that
+  // size is far slower than 30 fps on any machine of this kind, so the loop goes below full scale.
   for (const { ratio, view, query } of [
-    { ratio: 1, view: { width: 700, height: 500, deviceScaleFactor: 1 }, query: 'spinAxis=world' },
+    { ratio: 1, view: { ...DESKTOP, deviceScaleFactor: 1 }, query: 'spinAxis=world' },
     { ratio: 2, view: { width: 320, height: 300, deviceScaleFactor: 2 }, query: 'spinAxis=torus' },
   ]) {
     it(`at a device pixel ratio of ${ratio} presents a moving picture below full scale as a smaller buffer, and the still one at the full buffer`, async () => {
