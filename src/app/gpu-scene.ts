@@ -427,7 +427,12 @@ export class GpuScene {
    * traced into a scaled target and stretched over its buffer instead.
    */
   private presentationAt(quality: LoopQuality): number {
-    return this.movingPresentation() * (this.state.size ? 1 : quality.scale);
+    return this.movingPresentation() * this.scaleByBuffer(quality);
+  }
+
+  /** What of `quality`'s scale a moving frame takes by presenting a smaller buffer (none for a fixed size). */
+  private scaleByBuffer(quality: LoopQuality): number {
+    return this.state.size ? 1 : quality.scale;
   }
 
   /**
@@ -470,7 +475,7 @@ export class GpuScene {
     this.submittedFrames += 1;
     const moving = !options.asked && options.moving;
     // What presenting smaller takes of the quality's scale is not traced smaller again.
-    const byBuffer = moving && !this.state.size ? options.quality.scale : 1;
+    const byBuffer = moving ? this.scaleByBuffer(options.quality) : 1;
     this.sizer?.present(moving ? this.presentationAt(options.quality) : 1);
     this.presented = this.canvas.width / Math.max(1, this.drawingSize.width);
     // A smaller buffer keeps the still picture's camera: its fitted eye is the full buffer's.

@@ -12,7 +12,7 @@ import { STEPS } from '../../src/ui/slider-scale';
 import { appState, afterTwoFrames, BrowserSession, type AppPage } from './support/browser-session';
 import { axeViolations } from './support/axe';
 import { readCanvas } from './support/images';
-import { DESKTOP, boxOf, clickSteadyCentre, phone, screenshotPage, torusBox } from './support/layout';
+import { DESKTOP, boxOf, phone, screenshotPage, torusBox } from './support/layout';
 import { waitForFrames, waitInPage } from './support/waits';
 
 let session: BrowserSession;
@@ -187,20 +187,21 @@ describe('desktop, 1280 × 800', () => {
     expect(await fieldValue(page, '#setting-spin-at-zero-value')).toBe('20');
     // The address carries the pose of that time: opened, it shows the same picture at its time 0.
     await waitInPage(page, 'the address to carry the pose', () => /[?&]spin=140(&|$)/.test(location.search), []);
-    // The track spans one turn at 24°/s, 15 s: its middle is 7.5 s. Where the thumb lands is the
-    // browser's part; the app's is the time it makes of the thumb's place, held exactly. The field
-    // had focus until the click, and shows the time set meanwhile once it loses it.
+    // The track spans one turn at 24°/s, 15 s: its middle is 7.5 s, and the time is exactly the
+    // thumb's place in the turn. The field had focus until the click: it shows the new time once
+    // it loses focus, without waiting for a frame.
     await page.$eval('#setting-time', (slider) => {
       slider.scrollIntoView({ block: 'center' });
       const input = slider as HTMLInputElement;
       input.addEventListener('input', () => (input.dataset.trackAt = input.value), { once: true });
     });
-    const track = await clickSteadyCentre(page, '#setting-time');
+    const track = await boxOf(page, '#setting-time');
+    await page.mouse.click(track.x + track.width / 2, track.y + track.height / 2);
     await afterTwoFrames(page);
     state = await appState(page);
     const dragged = Number(await fieldValue(page, '#setting-time-value'));
     const fraction = Number(await page.$eval('#setting-time', (s) => (s as HTMLElement).dataset.trackAt)) / STEPS;
-    expect(Math.abs(fraction - 0.5), `the thumb went to ${fraction} of ${JSON.stringify(track)}`).toBeLessThan(0.2);
+    expect(Math.abs(dragged - 7.5)).toBeLessThan(0.5);
     expect(dragged).toBeCloseTo(15 * fraction, 2);
     expect(Number(state.spin)).toBeCloseTo(wrapDegrees(20 + 24 * dragged), 0);
     // The keyboard steps the track by a thousandth of the span, 15 ms: 0.36° of spin.

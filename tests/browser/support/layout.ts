@@ -8,7 +8,6 @@ import type { Page } from 'puppeteer-core';
 import type { OpenOptions } from './browser-session';
 import { saveScreenshot } from './golden';
 import { readCanvas } from './images';
-import { pollUntil } from './waits';
 
 /** The device pixel ratio of the layout tests: a 1280 × 800 page draws a 236 × 188 picture. */
 export const LAYOUT_DPR = 0.25;
@@ -50,32 +49,6 @@ export function boxOf(page: Page, selector: string): Promise<Box> {
     const r = el.getBoundingClientRect();
     return { x: r.x, y: r.y, width: r.width, height: r.height };
   });
-}
-
-const sameBox = (a: Box, b: Box) => a.x === b.x && a.y === b.y && a.width === b.width && a.height === b.height;
-
-/**
- * Clicks the centre of `selector` where it holds still: its box read one animation frame apart
- * agrees, and still agrees after the click (a layout that moved under the pointer clicks again).
- * Returns the box clicked.
- */
-export async function clickSteadyCentre(page: Page, selector: string): Promise<Box> {
-  for (let tries = 0; ; tries++) {
-    let box = await boxOf(page, selector);
-    await pollUntil(
-      page,
-      `${selector} to hold still`,
-      async () => {
-        const next = await boxOf(page, selector);
-        const still = sameBox(next, box);
-        box = next;
-        return still;
-      },
-      () => JSON.stringify(box),
-    );
-    await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
-    if (sameBox(await boxOf(page, selector), box) || tries === 2) return box;
-  }
 }
 
 /** Boxes of every visible control (buttons, menus, inputs, the progress bar), by id or tag. */
