@@ -1,14 +1,22 @@
 // One frame of the scene into the canvas. A moving loop frame whose surface stands where the last
-// anti-aliased frame found it (a torus spun about its own axis, the camera still) is reshaded on
-// that frame's distances at full size; another traces a scaled picture and defers anti-aliasing
-// where its quality says so, if those pipelines are ready (else it is drawn at full quality). The
-// result says whether the picture is the full-quality one.
+// anti-aliased frame of that size found it (a torus spun about its own axis, the camera still) is
+// reshaded on that frame's distances; where the surface has stopped moving but nothing holds its
+// distances (a drag has just ended), one full-quality frame is drawn to hold them; another traces
+// a scaled picture and defers anti-aliasing where its quality says so, if those pipelines are
+// ready (else it is drawn at full quality). The result says whether the picture is the
+// full-quality one.
 
 import type { FrameResult, GpuSession } from '../gpu/gpu-session';
 import { framePlan, type FramePlan } from '../scene/frame-values';
 import { shaderVariant, variantKey, withoutAntialiasing } from '../scene/shader-variant';
 import type { SceneState } from '../scene/state';
 import { FULL_QUALITY, type LoopQuality } from './quality-controller';
+
+/**
+ * How a moving frame reuses the surface's place on screen: `reshade` on the distances held for its
+ * geometry, `hold` them by drawing it at full quality (see TorusRenderer.canReshade).
+ */
+export type SurfaceReuse = 'reshade' | 'hold' | null;
 
 /** What a reshaded frame is drawn at: every pixel, one ray each. */
 const RESHADED: LoopQuality = { scale: 1, antialias: false };
@@ -17,7 +25,10 @@ export interface RenderedFrame extends FrameResult {
   readonly quality: LoopQuality;
   /** The picture is the full-quality one (what frame() and a fresh load draw). */
   readonly full: boolean;
-  /** It was shaded on an earlier frame's distances (its cost says nothing of `quality`'s). */
+  /**
+   * It was shaded on an earlier frame's distances, or drawn to hold them for the frames after it:
+   * its cost says nothing of `quality`'s.
+   */
   readonly reused: boolean;
 }
 
@@ -29,32 +40,37 @@ export interface CanvasScene {
   readonly texture: GPUTexture;
 }
 
-/** Draws `scene` into the canvas at `quality`; `timed` asks for its GPU time, `readPixels` for its picture. */
+/**
+ * Draws `scene` into the canvas at `quality`, or as `reuse` says; `timed` asks for its GPU time,
+ * `readPixels` for its picture.
+ */
 export async function drawCanvasFrame(
   gpu: GpuSession,
   scene: CanvasScene,
-  options: { readPixels: boolean; timed: boolean; quality: LoopQuality; moving: boolean },
+  options: { readPixels: boolean; timed: boolean; quality: LoopQuality; reuse: SurfaceReuse },
 ): Promise<RenderedFrame> {
   const { state, canvas, texture } = scene;
   const full = shaderVariant(state);
   const reduced = withoutAntialiasing(full);
-  if (options.moving) {
+  const submitOptions = { readPixels: options.readPixels, timed: options.timed };
+  if (options.reuse === 'reshade') {
     const still: FramePlan = { ...framePlan(state, scene.seconds, canvas.width, canvas.height), variant: reduced };
-    if (gpu.renderer.canReshade(still, canvas.width, canvas.height)) {
-      const frame = await gpu.submit(
-        (encoder, output, timestamps) => gpu.renderer.encodeReshade(encoder, output, still, texture, timestamps),
-        { readPixels: options.readPixels, timed: options.timed },
-      );
-      return { ...frame, quality: RESHADED, full: false, reused: true };
-    }
+    const frame = await gpu.submit(
+      (encoder, output, timestamps) => gpu.renderer.encodeReshade(encoder, output, still, texture, timestamps),
+      submitOptions,
+    );
+    return { ...frame, quality: RESHADED, full: false, reused: true };
   }
-  const quality = options.quality.antialias || gpu.renderer.isReady(reduced) ? options.quality : FULL_QUALITY;
+  const quality =
+    options.reuse === 'hold' || !(options.quality.antialias || gpu.renderer.isReady(reduced))
+      ? FULL_QUALITY
+      : options.quality;
   const plan = framePlan(state, scene.seconds, canvas.width, canvas.height, quality.scale);
   const drawn: FramePlan = quality.antialias ? plan : { ...plan, variant: reduced };
   const frame = await gpu.submit(
     (encoder, output, timestamps) => gpu.renderer.encode(encoder, output, drawn, texture, { timestamps }),
-    { readPixels: options.readPixels, timed: options.timed },
+    submitOptions,
   );
   const isFull = quality.scale >= 1 && variantKey(drawn.variant) === variantKey(full);
-  return { ...frame, quality, full: isFull, reused: false };
+  return { ...frame, quality, full: isFull, reused: options.reuse === 'hold' };
 }

@@ -7,11 +7,11 @@
 
 import type { Pixels } from '../gpu/canvas-readback';
 import { GpuSession, type OffscreenTarget } from '../gpu/gpu-session';
-import { resolveEye } from '../scene/frame-values';
+import { framePlan, resolveEye } from '../scene/frame-values';
 import { shaderVariant, variantKey, withoutAntialiasing } from '../scene/shader-variant';
 import { BUILT_IN_PATTERNS, MAX_CANVAS_SIZE, foldPose, type SceneState } from '../scene/state';
 import type { EventHub } from './app-events';
-import { drawCanvasFrame, type RenderedFrame } from './canvas-frame';
+import { drawCanvasFrame, type RenderedFrame, type SurfaceReuse } from './canvas-frame';
 import { CanvasSizer } from './canvas-sizer';
 import { BuildAhead } from './build-ahead';
 import { DeviceRecovery } from './device-recovery';
@@ -51,6 +51,10 @@ export class GpuScene {
   private loopCopy: ((frame: LoopFrame) => void) | null = null;
   /** The presented buffer's share of the still one's width in the last frame (1: full size). */
   private presented = 1;
+  /** The geometry (FramePlan.geometry) a reshade of the last moving frame would have had. */
+  private lastGeometry: string | null = null;
+  /** The geometry of the last frame drawn to hold its distances, until a reshade used them (no second try). */
+  private holdGeometry: string | null = null;
   private readonly quality = new QualityController(window.devicePixelRatio || 1);
   private readonly loop = new FrameLoop(
     {
@@ -72,7 +76,7 @@ export class GpuScene {
         this.lastLoopQuality = { ...frame.quality, scale };
         const { milliseconds, gpu } = frame;
         this.events.emit({ kind: 'frame', milliseconds, gpu, scale });
-        return frame.full && this.presented === 1 ? 'full' : frame.reused ? 'reused' : 'reduced';
+        return frame.reused ? 'reused' : frame.full && this.presented === 1 ? 'full' : 'reduced';
       },
     },
     this.quality,
@@ -474,16 +478,53 @@ export class GpuScene {
     if (!texture) throw new Error('The renderer is not ready.');
     this.submittedFrames += 1;
     const moving = !options.asked && options.moving;
+    const reuse = moving ? this.surfaceReuse() : null;
     // What presenting smaller takes of the quality's scale is not traced smaller again.
-    const byBuffer = moving ? this.scaleByBuffer(options.quality) : 1;
-    this.sizer?.present(moving ? this.presentationAt(options.quality) : 1);
+    const byBuffer = moving && !reuse ? this.scaleByBuffer(options.quality) : 1;
+    this.sizer?.present(reuse ? this.movingPresentation() : moving ? this.presentationAt(options.quality) : 1);
     this.presented = this.canvas.width / Math.max(1, this.drawingSize.width);
-    // A smaller buffer keeps the still picture's camera: its fitted eye is the full buffer's.
-    const shown = this.presented < 1 ? { ...this.state, eye: resolveEye(this.state, this.aspect) } : this.state;
-    const scene = { state: shown, seconds: this.source.seconds(), canvas: this.canvas, texture };
+    const scene = {
+      state: this.shownAt(this.canvas.width),
+      seconds: this.source.seconds(),
+      canvas: this.canvas,
+      texture,
+    };
     const quality = { ...options.quality, scale: options.quality.scale / byBuffer };
     const { readPixels } = options;
     const timed = options.asked || this.state.stats;
-    return drawCanvasFrame(gpu, scene, { readPixels, quality, moving: options.moving, timed });
+    return drawCanvasFrame(gpu, scene, { readPixels, quality, reuse, timed });
+  }
+
+  /** The state drawn into a buffer `width` wide: a smaller buffer keeps the still picture's camera (its fitted eye is the full buffer's). */
+  private shownAt(width: number): SceneState {
+    return width < this.drawingSize.width ? { ...this.state, eye: resolveEye(this.state, this.aspect) } : this.state;
+  }
+
+  /**
+   * How a moving frame reuses the surface's place on screen (see drawCanvasFrame), whatever the
+   * loop's quality: reshaded where the distances of its geometry are held at the size a moving
+   * frame is presented at full scale; held by a full-quality frame where the torus turns and its
+   * surface has stood still since the last frame (a drag has ended), so that the turn does not
+   * stay at the quality the drag needed.
+   */
+  private surfaceReuse(): SurfaceReuse {
+    const renderer = this.gpu?.renderer;
+    const sizer = this.sizer;
+    if (!renderer || !sizer || this.state.view !== 'shaded') return null;
+    const { width, height } = sizer.presentedSize(this.movingPresentation());
+    const variant = shaderVariant(this.state);
+    const reduced = withoutAntialiasing(variant);
+    const still = { ...framePlan(this.shownAt(width), this.source.seconds(), width, height), variant: reduced };
+    const settled = still.geometry === this.lastGeometry;
+    this.lastGeometry = still.geometry;
+    if (renderer.canReshade(still, width, height)) {
+      this.holdGeometry = null;
+      return 'reshade';
+    }
+    // Only an anti-aliased frame holds its distances.
+    const holds = variant.aa && renderer.isReady(variant) && renderer.isReshadeReady(reduced);
+    if (!settled || !this.state.animate || !holds || still.geometry === this.holdGeometry) return null;
+    this.holdGeometry = still.geometry;
+    return 'hold';
   }
 }

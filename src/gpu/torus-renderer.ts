@@ -100,7 +100,12 @@ export class TorusRenderer {
    */
   canReshade(plan: FramePlan, width: number, height: number): boolean {
     const held = this.targets.get(`${width}x${height}`)?.heldDistances;
-    return plan.scale >= 1 && held === plan.geometry && this.pipelines.reshade(plan.variant) !== undefined;
+    return plan.scale >= 1 && held === plan.geometry && this.isReshadeReady(plan.variant);
+  }
+
+  /** Whether the reshade pipeline of `variant` is built. */
+  isReshadeReady(variant: ShaderVariant): boolean {
+    return this.pipelines.reshade(variant) !== undefined;
   }
 
   /** `plan` shaded on the distances its geometry's last anti-aliased frame found (see canReshade). */

@@ -115,6 +115,51 @@ describe('adaptive quality', () => {
     await page.close();
   });
 
+  it('goes back to the full-size picture of a torus turning about its own axis once a drag of the camera ends', async () => {
+    const { page } = await session.open(`size=${SIZE}&spinAxis=torus`, DESKTOP);
+    const [cx, cy] = await page.$eval('#view', (canvas) => {
+      const box = canvas.getBoundingClientRect();
+      return [box.x + box.width / 2, box.y + box.height / 2] as const;
+    });
+    await page.mouse.move(cx + 40, cy);
+    await page.mouse.down();
+    let step = 0;
+    // Traced at full scale, a dragged frame of this size is far slower than 30 fps here.
+    await pollUntil(page, 'a loop frame below full scale while the camera is dragged', async () => {
+      step += 1;
+      await page.mouse.move(cx + 40 * Math.cos(step / 4), cy + 40 * Math.sin(step / 4));
+      return (await loopQuality(page)).scale < 1;
+    });
+    await page.mouse.up();
+    const released = await page.evaluate(() => window.torusApp.debug.frameCount());
+    await waitInPage(
+      page,
+      'a reshaded loop frame (full scale, one ray a pixel), or 20 loop frames, after the drag',
+      (since: number) => {
+        const { scale, antialias } = window.torusApp.debug.loopQuality();
+        return (scale === 1 && !antialias) || window.torusApp.debug.frameCount() >= since + 20;
+      },
+      [released],
+    );
+    expect(await loopQuality(page), 'the loop quality within 20 frames of the drag').toEqual({
+      scale: 1,
+      antialias: false,
+    });
+    // A frame reshaded on the distances held again, not one traced at a lower scale (about 32 dB here).
+    const db = await page.evaluate(async () => {
+      const t = window.torusApp;
+      const moving = await t.debug.loopFrame();
+      await t.set({ ...moving.state, animate: '0' });
+      const still = await t.pixels();
+      let squares = 0;
+      for (let i = 0; i < still.data.length; i += 4)
+        for (let c = 0; c < 3; c++) squares += ((still.data[i + c] ?? 0) - (moving.data[i + c] ?? 0)) ** 2;
+      return 10 * Math.log10((255 * 255 * 3 * still.width * still.height) / Math.max(squares, 1e-9));
+    });
+    expect(db).toBeGreaterThan(34);
+    await page.close();
+  });
+
   // Below full scale a canvas that fills its box is presented smaller while it moves; at a ratio of
   // 2, at most at CSS resolution. At ratio 1, the desktop's canvas: a vertical spin traced at that
   // size is far slower than 30 fps on any machine of this kind, so the loop goes below full scale.
