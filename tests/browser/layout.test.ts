@@ -35,6 +35,26 @@ async function tapOn(page: Page, selector: string): Promise<void> {
   await page.touchscreen.tap(box.x + box.width / 2, box.y + box.height / 2);
 }
 
+/**
+ * The menus whose longest option does not fit the menu's box (its text in the menu's font, its
+ * padding and 16 px for the arrow): a cut option reads as another word.
+ */
+function cutMenus(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const measure = document.createElement('canvas').getContext('2d')!;
+    const cut: string[] = [];
+    for (const select of document.querySelectorAll('select')) {
+      if (select.clientWidth === 0) continue;
+      const style = getComputedStyle(select);
+      measure.font = style.font;
+      const room = select.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight) - 16;
+      for (const option of select.options)
+        if (measure.measureText(option.text).width > room) cut.push(`${select.id}: "${option.text}"`);
+    }
+    return cut;
+  });
+}
+
 describe('desktop, 1280 × 800', () => {
   let app: AppPage;
   beforeAll(async () => {
@@ -58,6 +78,7 @@ describe('desktop, 1280 × 800', () => {
     const torus = await torusBox(app.page);
     expect(intersects(torus, panel)).toBe(false);
     for (const selector of ALWAYS_SHOWN) expect(await reachable(app.page, selector), selector).toBe(true);
+    expect(await cutMenus(app.page)).toEqual([]);
   });
 
   it('moves nothing when the readout, a notice and the export progress appear', async () => {
@@ -153,6 +174,7 @@ describe('phone, 390 × 844, touch', () => {
     expect(torus.y).toBeGreaterThanOrEqual(canvas.y);
     expect(torus.y + torus.height).toBeLessThanOrEqual(panel.y);
     await screenshotPage(app.page, 'layout-phone-settings');
+    expect(await cutMenus(app.page)).toEqual([]);
     await app.page.$eval('#setting-shadows', (el) => el.scrollIntoView({ block: 'center' }));
     const shadows = (await appState(app.page)).shadows;
     await tapOn(app.page, 'label[for=setting-shadows]');
