@@ -11,12 +11,15 @@ export interface PictureLayouts {
   readonly refineList: GPUBindGroupLayout;
   /** supersample.wgsl: the edge list it draws. */
   readonly supersampleInputs: GPUBindGroupLayout;
-  /** reshade.wgsl: the distances of the last anti-aliased frame. */
+  /** reshade.wgsl: the distances of the last anti-aliased frame, and which tiles hold a hit. */
   readonly reshadeInputs: GPUBindGroupLayout;
+  /** reshade.wgsl's tile pass: the distances it marks the tiles from. */
+  readonly tileCoverInputs: GPUBindGroupLayout;
   readonly primary: GPUPipelineLayout;
   readonly refine: GPUPipelineLayout;
   readonly supersample: GPUPipelineLayout;
   readonly reshade: GPUPipelineLayout;
+  readonly tileCover: GPUPipelineLayout;
 }
 
 export function createPictureLayouts(device: GPUDevice): PictureLayouts {
@@ -41,9 +44,18 @@ export function createPictureLayouts(device: GPUDevice): PictureLayouts {
     label: 'PictureLayouts.supersampleInputs',
     entries: [{ binding: 2, visibility: VERTEX, buffer: { type: 'read-only-storage' } }],
   });
+  const heldDistance: GPUBindGroupLayoutEntry = {
+    binding: 3,
+    visibility: FRAGMENT,
+    texture: { sampleType: 'unfilterable-float' },
+  };
   const reshadeInputs = device.createBindGroupLayout({
     label: 'PictureLayouts.reshadeInputs',
-    entries: [{ binding: 3, visibility: FRAGMENT, texture: { sampleType: 'unfilterable-float' } }],
+    entries: [heldDistance, { binding: 5, visibility: VERTEX, texture: { sampleType: 'unfilterable-float' } }],
+  });
+  const tileCoverInputs = device.createBindGroupLayout({
+    label: 'PictureLayouts.tileCoverInputs',
+    entries: [heldDistance],
   });
   const layout = (label: string, group1: GPUBindGroupLayout) =>
     device.createPipelineLayout({ label: `PictureLayouts.${label}`, bindGroupLayouts: [shared, group1] });
@@ -53,9 +65,11 @@ export function createPictureLayouts(device: GPUDevice): PictureLayouts {
     refineList,
     supersampleInputs,
     reshadeInputs,
+    tileCoverInputs,
     primary: layout('primary', primaryList),
     refine: layout('refine', refineList),
     supersample: layout('supersample', supersampleInputs),
     reshade: layout('reshade', reshadeInputs),
+    tileCover: layout('tileCover', tileCoverInputs),
   };
 }

@@ -7,6 +7,10 @@ import type { PixelRect } from '../scene/screen-bound';
 import type { PictureLayouts } from './picture-layouts';
 
 export const DISTANCE_FORMAT: GPUTextureFormat = 'r32float';
+/** One texel per reshade tile (shaders/reshade.wgsl): whether the tile holds a hit. */
+export const TILE_COVER_FORMAT: GPUTextureFormat = 'r8unorm';
+/** The side of a reshade tile in pixels (RESHADE_TILE in shaders/reshade.wgsl). */
+export const RESHADE_TILE = 32;
 /** Head of a list: the indirect draw's vertexCount, instanceCount, firstVertex, firstInstance. */
 const LIST_HEADER_BYTES = 16;
 /** An empty list: no vertices, one instance. */
@@ -38,6 +42,12 @@ export class AntialiasTargets {
   readonly edgeGroup: GPUBindGroup;
   readonly supersampleGroup: GPUBindGroup;
   readonly reshadeGroup: GPUBindGroup;
+  /** Which reshade tiles hold a hit, and the tile pass's inputs. */
+  readonly tileCover: GPUTexture;
+  readonly tileCoverView: GPUTextureView;
+  readonly tileCoverGroup: GPUBindGroup;
+  /** The geometry (FramePlan.geometry) whose distances the tiles were marked from; null for none. */
+  tilesFor: string | null = null;
 
   constructor(device: GPUDevice, width: number, height: number, layouts: TargetLayouts) {
     this.distance = device.createTexture({
@@ -72,15 +82,31 @@ export class AntialiasTargets {
       layout: layouts.picture.supersampleInputs,
       entries: [{ binding: 2, resource: { buffer: this.edgeList } }],
     });
+    this.tileCover = device.createTexture({
+      label: 'AntialiasTargets.tileCover',
+      size: [Math.ceil(width / RESHADE_TILE), Math.ceil(height / RESHADE_TILE)],
+      format: TILE_COVER_FORMAT,
+      usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.TEXTURE_BINDING,
+    });
+    this.tileCoverView = this.tileCover.createView();
     this.reshadeGroup = device.createBindGroup({
       label: 'AntialiasTargets.reshadeGroup',
       layout: layouts.picture.reshadeInputs,
+      entries: [
+        { binding: 3, resource: this.distanceView },
+        { binding: 5, resource: this.tileCoverView },
+      ],
+    });
+    this.tileCoverGroup = device.createBindGroup({
+      label: 'AntialiasTargets.tileCoverGroup',
+      layout: layouts.picture.tileCoverInputs,
       entries: [{ binding: 3, resource: this.distanceView }],
     });
   }
 
   destroy(): void {
     this.distance.destroy();
+    this.tileCover.destroy();
     this.edgeList.destroy();
     this.box.destroy();
   }

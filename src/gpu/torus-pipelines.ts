@@ -2,12 +2,13 @@
 // them: primary (the march, one ray per pixel; with anti-aliasing it also writes each pixel's
 // distance), refine (the full search for the pixels the march left undecided) and, with
 // anti-aliasing, supersample (the listed edge blocks, 8 rays per pixel); apart, for the animation
-// loop, reshade (a moving frame shaded on the last anti-aliased frame's distances). The shaded
+// loop, reshade (a moving frame shaded on the last anti-aliased frame's distances, and the tile
+// pass, shared by every variant, that marks which tiles of those distances hold a hit). The shaded
 // view renders through the sRGB view of its target, the debug views through the plain one.
 
 import { overrideConstants, variantKey, type ShaderVariant } from '../scene/shader-variant';
 import type { PictureLayouts } from './picture-layouts';
-import { DISTANCE_FORMAT } from './render-targets';
+import { DISTANCE_FORMAT, TILE_COVER_FORMAT } from './render-targets';
 import { pipelineConstants, type AssembledShader } from './shader-source';
 
 export interface VariantPipelines {
@@ -18,15 +19,23 @@ export interface VariantPipelines {
   readonly format: GPUTextureFormat;
 }
 
+export interface ReshadePipelines {
+  readonly shade: GPURenderPipeline;
+  readonly tiles: GPURenderPipeline;
+}
+
 /** The picture formats: the canvas's storage format and its sRGB view. */
 export interface PictureFormats {
   readonly plain: GPUTextureFormat;
   readonly srgb: GPUTextureFormat;
 }
 
+const TILE_PASS = 'tiles';
+
 export class TorusPipelines {
   private readonly sets = new BuiltOnce<VariantPipelines>();
   private readonly reshades = new BuiltOnce<GPURenderPipeline>();
+  private readonly tileCovers = new BuiltOnce<GPURenderPipeline>();
 
   constructor(
     private readonly device: GPUDevice,
@@ -45,24 +54,36 @@ export class TorusPipelines {
     return this.sets.prepare(key, () => this.build(variant, key));
   }
 
-  /** The reshade pipeline of `variant`, once built. */
-  reshade(variant: ShaderVariant): GPURenderPipeline | undefined {
-    return this.reshades.get(variantKey(variant));
+  /** The reshade pipelines of `variant`, once built. */
+  reshade(variant: ShaderVariant): ReshadePipelines | undefined {
+    const shade = this.reshades.get(variantKey(variant));
+    const tiles = this.tileCovers.get(TILE_PASS);
+    return shade && tiles ? { shade, tiles } : undefined;
   }
 
-  prepareReshade(variant: ShaderVariant): Promise<GPURenderPipeline> {
+  async prepareReshade(variant: ShaderVariant): Promise<void> {
     const key = variantKey(variant);
-    return this.reshades.prepare(key, () => {
+    const shade = this.reshades.prepare(key, () => {
       const format = this.format(variant);
       const constants = pipelineConstants(this.shader, overrideConstants(variant));
       return this.device.createRenderPipelineAsync({
         label: `TorusPipelines.reshade(${key})`,
         layout: this.layouts.reshade,
-        vertex: { module: this.module, entryPoint: 'fullscreenVertex', constants },
+        vertex: { module: this.module, entryPoint: 'reshadeTileVertex', constants },
         fragment: { module: this.module, entryPoint: 'reshadeMain', targets: [{ format }], constants },
         primitive: { topology: 'triangle-list' },
       });
     });
+    const tiles = this.tileCovers.prepare(TILE_PASS, () =>
+      this.device.createRenderPipelineAsync({
+        label: 'TorusPipelines.tileCover',
+        layout: this.layouts.tileCover,
+        vertex: { module: this.module, entryPoint: 'fullscreenVertex' },
+        fragment: { module: this.module, entryPoint: 'coverTileMain', targets: [{ format: TILE_COVER_FORMAT }] },
+        primitive: { topology: 'triangle-list' },
+      }),
+    );
+    await Promise.all([shade, tiles]);
   }
 
   private format(variant: ShaderVariant): GPUTextureFormat {

@@ -116,30 +116,50 @@ export class TorusRenderer {
     pattern: GPUTexture,
     timestamps?: FrameTimestamps,
   ): void {
-    const pipeline = this.pipelines.reshade(plan.variant);
+    const pipelines = this.pipelines.reshade(plan.variant);
     const targets = this.targetsFor(output.width, output.height);
-    if (!pipeline || targets.heldDistances !== plan.geometry) throw new Error('TorusRenderer: nothing to reshade');
+    if (!pipelines || targets.heldDistances !== plan.geometry) throw new Error('TorusRenderer: nothing to reshade');
+    const held = targets.antialias();
     writeFrameUniforms(this.uniformData, {
       ...plan.values,
       pixelOrigin: [0, 0],
       targetSize: [plan.size.width, plan.size.height],
     });
     this.device.queue.writeBuffer(this.uniformBuffer, 0, this.uniformData);
+    const group = this.bindGroup(pattern, plan.filter);
+    // The tiles are marked once per geometry the distances hold: its later frames find them kept.
+    const marking = held.tilesFor !== plan.geometry;
+    if (marking) {
+      const tiles = encoder.beginRenderPass({
+        label: 'TorusRenderer.tileCover',
+        colorAttachments: [
+          { view: held.tileCoverView, loadOp: 'clear', storeOp: 'store', clearValue: { r: 0, g: 0, b: 0, a: 0 } },
+        ],
+        ...passTimestamps(timestamps, { first: true, last: false }),
+      });
+      tiles.setPipeline(pipelines.tiles);
+      tiles.setBindGroup(0, group);
+      tiles.setBindGroup(1, held.tileCoverGroup);
+      tiles.draw(3);
+      tiles.end();
+      held.tilesFor = plan.geometry;
+    }
     const [r, g, b, a] = plan.clear;
     const pass = encoder.beginRenderPass({
       label: 'TorusRenderer.reshade',
       colorAttachments: [
         { view: this.view(output, this.formats.srgb), loadOp: 'clear', storeOp: 'store', clearValue: { r, g, b, a } },
       ],
-      ...passTimestamps(timestamps, { first: true, last: true }),
+      ...passTimestamps(timestamps, { first: !marking, last: true }),
     });
     const box = plan.rect;
     if (box.width > 0 && box.height > 0) {
-      pass.setPipeline(pipeline);
-      pass.setBindGroup(0, this.bindGroup(pattern, plan.filter));
-      pass.setBindGroup(1, targets.antialias().reshadeGroup);
+      pass.setPipeline(pipelines.shade);
+      pass.setBindGroup(0, group);
+      pass.setBindGroup(1, held.reshadeGroup);
       pass.setScissorRect(box.x, box.y, box.width, box.height);
-      pass.draw(3);
+      const { width, height } = held.tileCover;
+      pass.draw(6 * width * height);
     }
     pass.end();
   }

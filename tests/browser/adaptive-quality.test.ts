@@ -94,7 +94,7 @@ describe('adaptive quality', () => {
 
   it("shows each moving frame of a torus turning about its own axis as its pose's still picture, but for the edges", async () => {
     const page = (await session.open(`size=${SIZE}&spinAxis=torus`)).page;
-    const psnr = await page.evaluate(async () => {
+    const compared = await page.evaluate(async () => {
       const t = window.torusApp;
       const frames = [];
       for (let k = 0; k < 3; k++) frames.push(await t.debug.loopFrame());
@@ -102,16 +102,32 @@ describe('adaptive quality', () => {
       for (const moving of frames) {
         await t.set({ ...moving.state, animate: '0' });
         const still = await t.pixels();
+        const { width, height, data } = still;
         let squares = 0;
-        for (let i = 0; i < still.data.length; i += 4)
-          for (let c = 0; c < 3; c++) squares += ((still.data[i + c] ?? 0) - (moving.data[i + c] ?? 0)) ** 2;
-        result.push(10 * Math.log10((255 * 255 * 3 * still.width * still.height) / Math.max(squares, 1e-9)));
+        for (let i = 0; i < data.length; i += 4)
+          for (let c = 0; c < 3; c++) squares += ((data[i + c] ?? 0) - (moving.data[i + c] ?? 0)) ** 2;
+        // The still picture's inside (a torus pixel whose 8 neighbours are torus too) that the
+        // moving frame shows as background: a tile the reshade left out.
+        const background = (pixels: Uint8ClampedArray | Uint8Array, i: number) =>
+          pixels[i] === data[0] && pixels[i + 1] === data[1] && pixels[i + 2] === data[2];
+        let holes = 0;
+        for (let y = 1; y < height - 1; y++)
+          for (let x = 1; x < width - 1; x++) {
+            let inside = true;
+            for (let dy = -1; dy <= 1; dy++)
+              for (let dx = -1; dx <= 1; dx++) inside &&= !background(data, ((y + dy) * width + x + dx) * 4);
+            if (inside && background(moving.data, (y * width + x) * 4)) holes += 1;
+          }
+        result.push({ db: 10 * Math.log10((255 * 255 * 3 * width * height) / Math.max(squares, 1e-9)), holes });
       }
       return result;
     });
     // Reshaded frames are 35 to 41 dB here, half-size frames stretched about 32 dB, a frame of
     // another pose or spin far less.
-    for (const db of psnr) expect(db).toBeGreaterThan(34);
+    for (const { db, holes } of compared) {
+      expect(db).toBeGreaterThan(34);
+      expect(holes).toBe(0);
+    }
     await page.close();
   });
 
