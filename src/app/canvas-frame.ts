@@ -13,10 +13,11 @@ import type { SceneState } from '../scene/state';
 import { FULL_QUALITY, type LoopQuality } from './quality-controller';
 
 /**
- * How a moving frame reuses the surface's place on screen: `reshade` on the distances held for its
- * geometry, `hold` them by drawing it at full quality (see TorusRenderer.canReshade).
+ * How a moving frame reuses the surface's place on screen: `reshade` `plan` (drawn at full scale)
+ * on the distances held for its geometry, or `hold` them by drawing the frame at full quality (see
+ * TorusRenderer.canReshade).
  */
-export type SurfaceReuse = 'reshade' | 'hold' | null;
+export type SurfaceReuse = { readonly kind: 'reshade'; readonly plan: FramePlan } | { readonly kind: 'hold' } | null;
 
 /** What a reshaded frame is drawn at: every pixel, one ray each. */
 const RESHADED: LoopQuality = { scale: 1, antialias: false };
@@ -53,16 +54,16 @@ export async function drawCanvasFrame(
   const full = shaderVariant(state);
   const reduced = withoutAntialiasing(full);
   const submitOptions = { readPixels: options.readPixels, timed: options.timed };
-  if (options.reuse === 'reshade') {
-    const still: FramePlan = { ...framePlan(state, scene.seconds, canvas.width, canvas.height), variant: reduced };
+  if (options.reuse?.kind === 'reshade') {
+    const { plan } = options.reuse;
     const frame = await gpu.submit(
-      (encoder, output, timestamps) => gpu.renderer.encodeReshade(encoder, output, still, texture, timestamps),
+      (encoder, output, timestamps) => gpu.renderer.encodeReshade(encoder, output, plan, texture, timestamps),
       submitOptions,
     );
     return { ...frame, quality: RESHADED, full: false, reused: true };
   }
   const quality =
-    options.reuse === 'hold' || !(options.quality.antialias || gpu.renderer.isReady(reduced))
+    options.reuse?.kind === 'hold' || !(options.quality.antialias || gpu.renderer.isReady(reduced))
       ? FULL_QUALITY
       : options.quality;
   const plan = framePlan(state, scene.seconds, canvas.width, canvas.height, quality.scale);
@@ -72,5 +73,5 @@ export async function drawCanvasFrame(
     submitOptions,
   );
   const isFull = quality.scale >= 1 && variantKey(drawn.variant) === variantKey(full);
-  return { ...frame, quality, full: isFull, reused: options.reuse === 'hold' };
+  return { ...frame, quality, full: isFull, reused: options.reuse?.kind === 'hold' };
 }

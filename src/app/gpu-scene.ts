@@ -519,12 +519,12 @@ export class GpuScene {
     this.lastGeometry = still.geometry;
     if (renderer.canReshade(still, width, height)) {
       this.holdGeometry = null;
-      return 'reshade';
+      return { kind: 'reshade', plan: still };
     }
     // Only an anti-aliased frame holds its distances.
     const holds = variant.aa && renderer.isReady(variant) && renderer.isReshadeReady(reduced);
     if (!settled || !this.state.animate || !holds || still.geometry === this.holdGeometry) return null;
     this.holdGeometry = still.geometry;
-    return 'hold';
+    return { kind: 'hold' };
   }
 }
