@@ -4,7 +4,8 @@
 // destroy(); pipelines, bind groups and samplers have no destroy, so they must not be created at
 // all), the JS heap grows by less than 5 MB, and nothing reaches the console as an error. The
 // canvas is tiny and nothing is read back between frames: what is soaked is the app's resources,
-// which do not depend on the pixels.
+// which do not depend on the pixels. The window is small too: a settings change repaints the
+// visible part of the page, which a software rasteriser draws on the CPU like the picture.
 
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BrowserSession } from './support/browser-session';
@@ -23,7 +24,11 @@ afterAll(async () => session?.close());
 
 describe('soak', () => {
   it(`draws ${FRAMES} frames while switching settings, without growing`, async () => {
-    const app = await session.open('size=16x16&animate=0', { beforeNavigation: countGpuObjects });
+    const app = await session.open('size=16x16&animate=0', {
+      width: 120,
+      height: 90,
+      beforeNavigation: countGpuObjects,
+    });
     const cdp = await app.page.createCDPSession();
     const heap = async () => {
       await cdp.send('HeapProfiler.collectGarbage');
