@@ -2,7 +2,8 @@
 // insets) and with a fixed canvas size: the picture fills the page and comes first on the phone,
 // the panel folds away and never covers the torus, Pattern, Texture and Pause are always in
 // view, nothing moves when the readout, a notice or the export progress appears, and with `size`
-// nothing overlaps the centred canvas. A screenshot of each layout goes to tests/output.
+// nothing overlaps the centred canvas; a window too short for the toolbar's rows keeps most of
+// its height for the picture. A screenshot of each layout goes to tests/output.
 
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -284,6 +285,36 @@ describe('a fixed canvas size', () => {
       for (const selector of ALWAYS_SHOWN)
         expect(await reachable(app.page, selector), `${selector} at ${width}`).toBe(true);
     }
+    await app.page.close();
+  });
+});
+
+describe('a short window', () => {
+  it('keeps most of its height for the picture, and every toolbar control reachable', async () => {
+    const app = await session.open('animate=0&aa=0', { width: 240, height: 200 });
+    for (const [width, height] of [
+      [240, 200],
+      [160, 160],
+      [320, 240],
+    ] as const) {
+      await app.page.setViewport({ width, height });
+      await waitInPage(
+        app.page,
+        `the drawing buffer to follow a ${width}×${height} window`,
+        (w: number) => (document.querySelector('#view') as HTMLCanvasElement).width === w,
+        [width],
+      );
+      const canvas = await boxOf(app.page, '#view');
+      expect(canvas.height, `the picture's height in a ${width}×${height} window`).toBeGreaterThanOrEqual(height * 0.6);
+      const controls = await app.page.$$eval('.toolbar button:not([hidden]), .toolbar select', (list) =>
+        list.map((el) => `#${el.id}`),
+      );
+      for (const selector of controls) {
+        await app.page.$eval(selector, (el) => el.scrollIntoView({ block: 'nearest' }));
+        expect(await reachable(app.page, selector), `${selector} at ${width}×${height}`).toBe(true);
+      }
+    }
+    await screenshotPage(app.page, 'layout-short-window');
     await app.page.close();
   });
 });
