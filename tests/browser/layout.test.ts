@@ -1,9 +1,9 @@
 // The page's layout at 1280 × 800, on a 390 × 844 phone (touch, both orientations, with safe-area
 // insets) and with a fixed canvas size: the picture fills the page and comes first on the phone,
-// the panel folds away and never covers the torus, Pattern, Texture and Pause are always in
-// view, nothing moves when the readout, a notice or the export progress appears, and with `size`
-// nothing overlaps the centred canvas; a window too short for the toolbar's rows keeps most of
-// its height for the picture. A screenshot of each layout goes to tests/output.
+// the panel folds away and never covers the torus, Pattern, Texture and Pause are in view from
+// 320 × 568 up, nothing moves when the readout, a notice or the export progress appears, and with
+// `size` nothing overlaps the centred canvas; a window too short for the toolbar's rows keeps most
+// of its height for the picture. A screenshot of each layout goes to tests/output.
 
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
