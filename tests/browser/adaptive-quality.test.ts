@@ -94,6 +94,17 @@ describe('adaptive quality', () => {
 
   it("shows each moving frame of a torus turning about its own axis as its pose's still picture, but for the edges", async () => {
     const page = (await session.open(`size=${SIZE}&spinAxis=torus`)).page;
+    // The reshade pipeline is built off the first frame's path: on a busy machine the first loop
+    // frames are traced at the controller's level until it is ready.
+    await waitInPage(
+      page,
+      'a loop frame at full scale, one ray a pixel (reshaded)',
+      () => {
+        const { scale, antialias } = window.torusApp.debug.loopQuality();
+        return scale === 1 && !antialias;
+      },
+      [],
+    );
     const compared = await page.evaluate(async () => {
       const t = window.torusApp;
       const frames = [];
