@@ -70,6 +70,10 @@ export class AppBrowser {
   protected static async join(endpoint: string, serverUrl: string): Promise<BrowserParts> {
     const browser = await puppeteer.connect({ browserWSEndpoint: endpoint, protocolTimeout: 300_000 });
     const context = await browser.createBrowserContext();
+    // A blank tab that stays open: a page opened in a context with no page open gets a new window,
+    // which made each such load about 1 s and 2 CPU seconds dearer than one beside an open tab
+    // (docs/results/2026-12-18-suite-cpu.md). A launched browser's default context has its first tab.
+    await context.newPage();
     const server: StaticServer = { url: serverUrl, close: () => Promise.resolve() };
     return { server, browser, context, owned: false };
   }
