@@ -290,12 +290,13 @@ describe('a fixed canvas size', () => {
 });
 
 describe('a short window', () => {
-  it('keeps most of its height for the picture, and every toolbar control reachable', async () => {
+  it('keeps most of its height for the picture, and every toolbar control reachable without scrolling sideways', async () => {
     const app = await session.open('animate=0&aa=0', { width: 240, height: 200 });
     for (const [width, height] of [
       [240, 200],
       [160, 160],
       [320, 240],
+      [200, 400],
     ] as const) {
       await app.page.setViewport({ width, height });
       await waitInPage(
@@ -306,6 +307,9 @@ describe('a short window', () => {
       );
       const canvas = await boxOf(app.page, '#view');
       expect(canvas.height, `the picture's height in a ${width}×${height} window`).toBeGreaterThanOrEqual(height * 0.6);
+      // The controls wrap onto rows of the window's width: none is cut off at its right edge.
+      const overflow = await app.page.$eval('.toolbar', (bar) => bar.scrollWidth - bar.clientWidth);
+      expect(overflow, `the toolbar's sideways overflow at ${width}×${height}`).toBe(0);
       const controls = await app.page.$$eval('.toolbar button:not([hidden]), .toolbar select', (list) =>
         list.map((el) => `#${el.id}`),
       );
