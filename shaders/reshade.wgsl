@@ -8,6 +8,7 @@
 @group(1) @binding(3) var heldDistance: texture_2d<f32>;  // R = 1 units; -1 for a miss
 @group(1) @binding(5) var tileCover: texture_2d<f32>;     // > 0 where the tile holds a hit
 
+// The tile side; src/gpu/render-targets.ts sizes the tile texture by the same one.
 const RESHADE_TILE: u32 = 32u;
 
 // One fragment per tile: whether any of its pixels holds a hit.

@@ -9,7 +9,7 @@ import type { PictureLayouts } from './picture-layouts';
 export const DISTANCE_FORMAT: GPUTextureFormat = 'r32float';
 /** One texel per reshade tile (shaders/reshade.wgsl): whether the tile holds a hit. */
 export const TILE_COVER_FORMAT: GPUTextureFormat = 'r8unorm';
-/** The side of a reshade tile in pixels (RESHADE_TILE in shaders/reshade.wgsl). */
+/** The side of a reshade tile in pixels (RESHADE_TILE in shaders/reshade.wgsl; a unit test holds the two together). */
 export const RESHADE_TILE = 32;
 /** Head of a list: the indirect draw's vertexCount, instanceCount, firstVertex, firstInstance. */
 const LIST_HEADER_BYTES = 16;

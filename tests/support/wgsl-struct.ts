@@ -43,10 +43,10 @@ export function wgslStructLayout(source: string, name: string): { fields: WgslFi
   return { fields, size: Math.ceil(offset / maxAlign) * maxAlign };
 }
 
-/** `const NAME: u32 = 3u;` declarations with a given prefix, as name → value. */
+/** `const NAME: u32 = 3u;` declarations whose name starts with (or is) `prefix`, as name → value. */
 export function wgslConstants(source: string, prefix: string): Map<string, number> {
   const found = new Map<string, number>();
-  const pattern = new RegExp(`const\\s+(${prefix}\\w+)\\s*:\\s*\\w+\\s*=\\s*(\\d+)u?\\s*;`, 'g');
+  const pattern = new RegExp(`const\\s+(${prefix}\\w*)\\s*:\\s*\\w+\\s*=\\s*(\\d+)u?\\s*;`, 'g');
   for (const m of source.matchAll(pattern)) found.set(m[1] ?? '', Number(m[2]));
   return found;
 }

@@ -1,16 +1,18 @@
 // The TS side of the Frame uniforms holds to the WGSL struct: same fields, offsets, types and
-// size; the enumerations shared by both languages match.
+// size; the enumerations and sizes shared by both languages match.
 
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { RENDER_SHADER_PARTS, assembleShader } from '../../../src/gpu/shader-source';
 import { overrideConstants, shaderVariant } from '../../../src/scene/shader-variant';
+import { RESHADE_TILE } from '../../../src/gpu/render-targets';
 import { FRAME_FIELDS, FRAME_SIZE, writeFrameUniforms, type FrameFieldValues } from '../../../src/scene/frame-uniforms';
 import { DEFAULT_STATE, VIEWS } from '../../../src/scene/state';
 import { wgslConstants, wgslStructLayout } from '../../support/wgsl-struct';
 
 const bindings = readFileSync(new URL('../../../shaders/bindings.wgsl', import.meta.url), 'utf8');
 const picture = readFileSync(new URL('../../../shaders/picture.wgsl', import.meta.url), 'utf8');
+const reshade = readFileSync(new URL('../../../shaders/reshade.wgsl', import.meta.url), 'utf8');
 
 describe('Frame uniform layout', () => {
   it('matches the WGSL struct field by field', () => {
@@ -61,6 +63,10 @@ describe('enumerations shared with WGSL', () => {
   it('VIEW_* constants follow the order of VIEWS', () => {
     const constants = wgslConstants(picture, 'VIEW_');
     expect([...constants.entries()]).toEqual(VIEWS.map((view, index) => [`VIEW_${view.toUpperCase()}`, index]));
+  });
+
+  it('RESHADE_TILE is the same tile side in the reshade pass and in the size of its tile texture', () => {
+    expect([...wgslConstants(reshade, 'RESHADE_TILE').entries()]).toEqual([['RESHADE_TILE', RESHADE_TILE]]);
   });
 
   it('sets exactly the override constants that the picture shader declares', () => {
