@@ -83,16 +83,27 @@ describe('building ahead', () => {
   });
 
   it('builds nothing while the picture moves, and starts once it is paused', async () => {
-    const { page } = await session.open('size=96x72', { buildAhead: true, beforeNavigation: countGpuObjects });
+    const { page } = await session.open('size=96x72', { buildAhead: true, beforeNavigation: recordPipelines });
     // The loop's own pipelines (moving frames) are built after the first frame.
     await waitForFrames(page, await frameCount(page), 20);
     const moving = await pipelines(page);
     await waitForFrames(page, await frameCount(page), 40);
     expect(await pipelines(page)).toBe(moving);
     expect(await page.evaluate(() => window.torusApp.debug.buildingAhead())).toBe(true);
+    const since = (await pipelineLabels(page)).length;
     await page.click('#pause');
-    await builtAhead(page);
-    expect(await pipelines(page)).toBeGreaterThan(moving);
+    const shown = await shownVariant(page);
+    // A pipeline of another variant than the shown one is enough: the test above sees the
+    // building through to its end.
+    await waitInPage(
+      page,
+      'a variant built ahead once paused',
+      (from, shownKey) =>
+        (window as unknown as { pipelineLabels: string[] }).pipelineLabels
+          .slice(from)
+          .some((label) => /\((.+)\)$/.exec(label)?.[1] !== shownKey && label.endsWith(')')),
+      [since, shown] as [number, string],
+    );
     await page.close();
   });
 
