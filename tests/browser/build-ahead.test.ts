@@ -99,9 +99,10 @@ describe('building ahead', () => {
       page,
       'a variant built ahead once paused',
       (from, shownKey) =>
-        (window as unknown as { pipelineLabels: string[] }).pipelineLabels
-          .slice(from)
-          .some((label) => /\((.+)\)$/.exec(label)?.[1] !== shownKey && label.endsWith(')')),
+        (window as unknown as { pipelineLabels: string[] }).pipelineLabels.slice(from).some((label) => {
+          const variant = /\((.+)\)$/.exec(label)?.[1];
+          return variant !== undefined && variant !== shownKey;
+        }),
       [since, shown] as [number, string],
     );
     await page.close();
